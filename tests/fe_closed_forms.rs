@@ -18,10 +18,10 @@
 //! - Static: δ = PL³/(48EI) + PL/(4κGA) at mid-span; a cantilever with a
 //!   rigid arm c loaded at its end: δ = F(h³/3 + ch² + c²h)/EI + Fh/(κGA).
 
-use monorail_vbi_core::case::bridge::{
-    MassMatrix, MaterialSpec, RectangleSectionSpec, SectionSpec,
+use monorail_vbi_core::fe::{
+    BeamProperties, Group, MassMatrix, Material, ModelBuilder, Rectangle, Section, SectionShape,
+    StaticSolver, Vec3,
 };
-use monorail_vbi_core::fe::{BeamProperties, Group, ModelBuilder, StaticSolver, Vec3};
 use monorail_vbi_core::modal::{ModeKind, eigen};
 use monorail_vbi_verification::ss_beam::{CASE as BENCH, *};
 use monorail_vbi_verification::{assert_rel, load_case, modes_of};
@@ -225,19 +225,20 @@ fn column(
     shear: bool,
     rotary: bool,
 ) -> (ModelBuilder, Vec<usize>) {
-    let material = MaterialSpec {
+    // C30: E = 3.0e10 Pa, ν = 0.2 (G = E / (2 (1 + ν))), ρ = 2500 kg/m³.
+    let material = Material {
         youngs_modulus_pa: 3.0e10,
-        shear_modulus_pa: None,
-        poisson_ratio: Some(0.2),
+        shear_modulus_pa: 3.0e10 / (2.0 * (1.0 + 0.2)),
         density_kg_per_m3: 2500.0,
     };
-    let section = SectionSpec::Rectangle(RectangleSectionSpec {
-        material: "c30".into(),
-        width_m: width,
-        height_m: depth,
-        added_mass_kg_per_m: 0.0,
-    });
-    let mut p = BeamProperties::from_spec(&section, &material);
+    let section = Section::new(
+        SectionShape::Rectangle(Rectangle {
+            width_m: width,
+            height_m: depth,
+        }),
+        material,
+    );
+    let mut p = BeamProperties::of(&section);
     if !rotary {
         p.rotary_y_kg_m = 0.0;
         p.rotary_z_kg_m = 0.0;
@@ -391,7 +392,7 @@ fn stocky_pier_cantilever_matches_the_timoshenko_characteristic_equation() {
 fn static_mid_span_deflection_of_the_timoshenko_beam() {
     let case = load_case(BENCH, &[]);
     let v = case.validator();
-    let bridge = monorail_vbi_core::fe::BridgeModel::build(case.spec(), &v).unwrap();
+    let bridge = monorail_vbi_core::case::build::bridge_model(case.spec(), &v).unwrap();
     let solver = StaticSolver::new(&bridge.model).unwrap();
     let nodes = &bridge.track_beams[0].spans[0].nodes;
     let mid = nodes[nodes.len() / 2];

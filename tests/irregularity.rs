@@ -9,7 +9,7 @@
 
 use monorail_vbi_core::Error;
 use monorail_vbi_core::case::{Case, CaseError};
-use monorail_vbi_core::irregularity::{ProfileSet, TrackPath, generate};
+use monorail_vbi_core::irregularity::{ProfileSet, TrackPath};
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 use std::f64::consts::TAU;
@@ -95,7 +95,11 @@ fn spec_case(irr: &str) -> Case {
 }
 
 fn profiles(irr: &str, x0: f64, x1: f64, dx: f64) -> ProfileSet {
-    generate(&spec_case(irr).spec().irregularity, x0, x1, dx).expect("generated")
+    spec_case(irr)
+        .spec()
+        .irregularity
+        .generate(x0, x1, dx)
+        .expect("generated")
 }
 
 struct Spectrum {
@@ -548,7 +552,11 @@ fn bad_input_gives_clear_errors() {
         "kind = \"measured\"\nfile = {:?}",
         csv.display().to_string()
     ));
-    let e = generate(&case.spec().irregularity, 0.0, 1.0, 0.1).unwrap_err();
+    let e = case
+        .spec()
+        .irregularity
+        .generate(0.0, 1.0, 0.1)
+        .unwrap_err();
     let Error::Case(c) = &e else {
         panic!("not an input error: {e}")
     };
@@ -573,7 +581,11 @@ fn profile_csv_reads_back_as_a_measured_profile() {
         "kind = \"measured\"\nfile = {:?}",
         csv.display().to_string()
     ));
-    let back = generate(&case.spec().irregularity, -10.0, 40.0, 0.05).unwrap();
+    let back = case
+        .spec()
+        .irregularity
+        .generate(-10.0, 40.0, 0.05)
+        .unwrap();
     assert!(back.info.notes.is_empty(), "{:?}", back.info.notes);
     for ((path, a), (_, b)) in set.iter().zip(back.iter()) {
         let scale = a.max_abs_m();

@@ -3,6 +3,7 @@
 //! the model's mass by hand, the JSON contract, and the modes beside the
 //! seed papers' tables (target ±15 %, docs/validation.md).
 
+use monorail_vbi_core::case::build;
 use monorail_vbi_core::fe::BridgeModel;
 use monorail_vbi_core::modal::{self, BeamPhase, Direction, ModalBasis, ModeKind, eigen};
 use monorail_vbi_verification::{assert_rel, load_case, modes_of, rel_diff};
@@ -140,8 +141,8 @@ fn cut_off_frequency_keeps_only_the_modes_below_it() {
     let mut spec = only.spec().clone();
     spec.modal.n_modes = None;
     let v = only.validator();
-    let bridge = BridgeModel::build(&spec, &v).unwrap();
-    let basis = modal::analyse_case(&bridge, &spec, &v).unwrap();
+    let bridge = build::bridge_model(&spec, &v).unwrap();
+    let basis = build::modal_basis(&bridge, &spec, &v).unwrap();
     let all = eigen::dense_modes(&bridge.model.k, &bridge.model.m).unwrap();
     let below = all
         .eigenvalues
@@ -304,7 +305,7 @@ fn assembled_matrices_are_symmetric_and_positive_definite() {
     // Coarse meshes of both shipped bridges; dense copies of K and M.
     for (case, h) in [(CHONGQING, 2.75), (WUHU, 2.871)] {
         let c = load_case(case, &[("bridge.element_length_m", toml::Value::Float(h))]);
-        let bridge = BridgeModel::build(c.spec(), &c.validator()).unwrap();
+        let bridge = build::bridge_model(c.spec(), &c.validator()).unwrap();
         for (name, a) in [("K", &bridge.model.k), ("M", &bridge.model.m)] {
             let d = a.to_dense();
             let scale = (0..d.nrows()).fold(0.0f64, |s, i| s.max(d[(i, i)].abs()));

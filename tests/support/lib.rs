@@ -81,9 +81,9 @@ pub fn modes_of(
     monorail_vbi_core::modal::ModalBasis,
 ) {
     let v = case.validator();
-    let bridge = monorail_vbi_core::fe::BridgeModel::build(case.spec(), &v)
+    let bridge = monorail_vbi_core::case::build::bridge_model(case.spec(), &v)
         .unwrap_or_else(|e| panic!("cannot build {}: {e}", case.label()));
-    let basis = monorail_vbi_core::modal::analyse_case(&bridge, case.spec(), &v)
+    let basis = monorail_vbi_core::case::build::modal_basis(&bridge, case.spec(), &v)
         .unwrap_or_else(|e| panic!("modal analysis of {}: {e}", case.label()));
     (bridge, basis)
 }

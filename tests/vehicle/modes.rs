@@ -87,7 +87,7 @@ fn fixed_bogies(spec: &mut VehicleSpec) {
 fn body_on_fixed_bogies_matches_single_dof_closed_forms() {
     let mut spec = spec15();
     fixed_bogies(&mut spec);
-    let car = VehicleModel::new(&spec, PassengerLoad::Empty).unwrap();
+    let car = VehicleModel::new(&spec.input().unwrap(), PassengerLoad::Empty).unwrap();
     assert_eq!(car.n_dofs(), 5);
     let modes = car.natural_modes().unwrap();
     let idx = |d| car.dof_index("body", d).unwrap();
@@ -132,7 +132,7 @@ fn body_lateral_roll_on_fixed_bogies_matches_2x2_closed_form() {
     let mut spec = spec15();
     fixed_bogies(&mut spec);
     without_damping(&mut spec);
-    let car = VehicleModel::new(&spec, PassengerLoad::Empty).unwrap();
+    let car = VehicleModel::new(&spec.input().unwrap(), PassengerLoad::Empty).unwrap();
     let modes = car.natural_modes().unwrap();
     let (iy, ir) = (
         car.dof_index("body", DofName::Y).unwrap(),
@@ -176,7 +176,7 @@ fn body_lateral_roll_on_fixed_bogies_matches_2x2_closed_form() {
 fn whole_car_in_phase_bounce_matches_two_mass_chain() {
     let mut spec = spec15();
     without_damping(&mut spec);
-    let car = VehicleModel::new(&spec, PassengerLoad::Empty).unwrap();
+    let car = VehicleModel::new(&spec.input().unwrap(), PassengerLoad::Empty).unwrap();
     let modes = car.natural_modes().unwrap();
     assert_eq!(modes.len(), 15);
     let zc = car.dof_index("body", DofName::Z).unwrap();
@@ -234,7 +234,7 @@ fn shipped_cars_have_their_seed_dof_counts_and_named_modes() {
         ("vehicles/seed000_double_axle_18dof.toml", 18),
     ] {
         let spec = VehicleSpec::from_file(case_path(file)).unwrap();
-        let car = VehicleModel::new(&spec, PassengerLoad::Standard).unwrap();
+        let car = VehicleModel::new(&spec.input().unwrap(), PassengerLoad::Standard).unwrap();
         assert_eq!(car.n_dofs(), dofs, "{file}");
         let modes = car.natural_modes().unwrap();
         assert_eq!(modes.len(), dofs, "{file}");
@@ -262,7 +262,7 @@ fn assembled_matrices_are_symmetric_and_semi_definite() {
         "vehicles/seed000_double_axle_18dof.toml",
     ] {
         let spec = VehicleSpec::from_file(case_path(file)).unwrap();
-        let car = VehicleModel::new(&spec, PassengerLoad::Overload).unwrap();
+        let car = VehicleModel::new(&spec.input().unwrap(), PassengerLoad::Overload).unwrap();
         let n = car.n_dofs();
         for i in 0..n {
             assert!(car.mass[(i, i)] > 0.0);

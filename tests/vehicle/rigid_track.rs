@@ -22,7 +22,7 @@ const CARS: [&str; 3] = [
 
 fn car(file: &str, load: PassengerLoad) -> VehicleModel {
     let spec = VehicleSpec::from_file(case_path(file)).unwrap();
-    VehicleModel::new(&spec, load).unwrap()
+    VehicleModel::new(&spec.input().unwrap(), load).unwrap()
 }
 
 /// Newton's laws for the whole car at rest: the tyre forces carry the

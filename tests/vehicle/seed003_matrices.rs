@@ -328,7 +328,7 @@ fn compare(model: &VehicleModel, p: &P) {
 #[test]
 fn assembled_matrices_equal_seed003_blocks_with_paper_lever_arms() {
     let spec = VehicleSpec::from_toml_str(&vehicle_toml(&TABLE2), "seed003-paper.toml").unwrap();
-    let model = VehicleModel::new(&spec, PassengerLoad::Empty).unwrap();
+    let model = VehicleModel::new(&spec.input().unwrap(), PassengerLoad::Empty).unwrap();
     assert_eq!(model.n_dofs(), 13);
     compare(&model, &TABLE2);
 }
@@ -340,7 +340,7 @@ fn assembled_matrices_equal_seed003_blocks_with_paper_lever_arms() {
 fn shipped_13dof_car_is_seed003_with_documented_readings() {
     let spec =
         VehicleSpec::from_file(case_path("vehicles/seed003_single_axle_13dof.toml")).unwrap();
-    let model = VehicleModel::new(&spec, PassengerLoad::Empty).unwrap();
+    let model = VehicleModel::new(&spec.input().unwrap(), PassengerLoad::Empty).unwrap();
     let p = P {
         s1: TABLE2.s1 / 2.0,
         s2: TABLE2.s2 / 2.0,

@@ -24,9 +24,9 @@ fn bench(c: &mut Criterion) {
             monorail_vbi_core::case::bridge::MINIMAL_BRIDGE_TOML
         );
         let case = Case::from_toml_str(&text, "bench.toml", ".").expect("valid");
-        let spec = case.spec().irregularity.clone();
+        let request = case.spec().irregularity.request();
         g.bench_function(name, |b| {
-            b.iter(|| generate(black_box(&spec), 0.0, 500.0, 0.05).expect("generated"))
+            b.iter(|| generate(black_box(&request), 0.0, 500.0, 0.05).expect("generated"))
         });
     }
     g.finish();

@@ -3,9 +3,7 @@
 //! FE model, then the eigen-solution with classification.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use monorail_vbi_core::case::Case;
-use monorail_vbi_core::fe::BridgeModel;
-use monorail_vbi_core::modal;
+use monorail_vbi_core::case::{Case, build};
 use std::hint::black_box;
 use std::path::PathBuf;
 
@@ -25,13 +23,13 @@ fn bench(c: &mut Criterion) {
     for (label, h) in [("chongqing", 0.55), ("chongqing-fine", 0.275)] {
         let case = case(h);
         let v = case.validator();
-        let bridge = BridgeModel::build(case.spec(), &v).unwrap_or_else(|e| panic!("{e}"));
+        let bridge = build::bridge_model(case.spec(), &v).unwrap_or_else(|e| panic!("{e}"));
         let name = format!("{label} ({} DOFs)", bridge.n_free());
         c.bench_function(&format!("build {name}"), |b| {
-            b.iter(|| BridgeModel::build(black_box(case.spec()), &v).map(|m| m.n_free()))
+            b.iter(|| build::bridge_model(black_box(case.spec()), &v).map(|m| m.n_free()))
         });
         c.bench_function(&format!("modes {name}"), |b| {
-            b.iter(|| modal::analyse_case(black_box(&bridge), case.spec(), &v).map(|m| m.n_modes()))
+            b.iter(|| build::modal_basis(black_box(&bridge), case.spec(), &v).map(|m| m.n_modes()))
         });
     }
 }

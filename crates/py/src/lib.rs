@@ -38,8 +38,8 @@ fn modes<'py>(py: Python<'py>, case: Py<PyCase>) -> PyResult<Bound<'py, PyDict>>
     let (bridge, basis) = detached(py, || {
         let case = &case.get().inner;
         let v = case.validator();
-        let bridge = core::fe::BridgeModel::build(case.spec(), &v)?;
-        let basis = core::modal::analyse_case(&bridge, case.spec(), &v)?;
+        let bridge = core::case::build::bridge_model(case.spec(), &v)?;
+        let basis = core::case::build::modal_basis(&bridge, case.spec(), &v)?;
         Ok((bridge, basis))
     })?;
     conv::modes_dict(py, &bridge, &basis)

@@ -1,8 +1,7 @@
 //! `monorail-vbi check FILE [--json]`: validates a case (or a vehicle file)
 //! and prints a model summary.
 
-use monorail_vbi_core::case::Case;
-use monorail_vbi_core::fe::BridgeModel;
+use monorail_vbi_core::case::{Case, build};
 use monorail_vbi_core::modal::ModelSummary;
 use std::path::{Path, PathBuf};
 
@@ -27,7 +26,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// Validates a case, builds its bridge and prints the summary.
 pub fn check_case(file: &Path, json: bool) -> anyhow::Result<()> {
     let case = Case::from_file(file)?;
-    let bridge = BridgeModel::build(case.spec(), &case.validator())?;
+    let bridge = build::bridge_model(case.spec(), &case.validator())?;
     let s = ModelSummary::of(&bridge);
     if json {
         println!(

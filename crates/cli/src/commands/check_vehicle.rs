@@ -16,8 +16,8 @@ pub fn is_vehicle_file(path: &Path) -> bool {
 /// `docs/outputs.md`).
 pub fn run(path: &Path, json: bool) -> anyhow::Result<()> {
     let spec = VehicleSpec::from_file(path)?;
-    let model =
-        VehicleModel::new(&spec, PassengerLoad::Empty).map_err(monorail_vbi_core::Error::from)?;
+    let model = VehicleModel::new(&spec.input()?, PassengerLoad::Empty)
+        .map_err(monorail_vbi_core::Error::from)?;
     let modes = model
         .natural_modes()
         .map_err(monorail_vbi_core::Error::from)?;

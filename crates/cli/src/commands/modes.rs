@@ -1,8 +1,7 @@
 //! `monorail-vbi modes CASE [--json]`: the bridge's natural modes, their
 //! kinds and effective masses.
 
-use monorail_vbi_core::case::Case;
-use monorail_vbi_core::fe::BridgeModel;
+use monorail_vbi_core::case::{Case, build};
 use monorail_vbi_core::modal::{self, ModalBasis, ModelSummary};
 use std::path::PathBuf;
 
@@ -20,8 +19,8 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let case = Case::from_file(&args.file)?;
     let v = case.validator();
-    let bridge = BridgeModel::build(case.spec(), &v)?;
-    let basis = modal::analyse_case(&bridge, case.spec(), &v)?;
+    let bridge = build::bridge_model(case.spec(), &v)?;
+    let basis = build::modal_basis(&bridge, case.spec(), &v)?;
     if args.json {
         println!("{}", modal::modes_json(&bridge, &basis));
         return Ok(());

@@ -51,12 +51,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let p = monorail_vbi_core::simulate::prepare::Prepared::new(&case)?;
         return write_and_report(&args.out, &p.profiles, "the run's window");
     }
-    let (x0_default, x1_default) = irregularity::preview_range_m(spec);
+    let (x0_default, x1_default) = irregularity::preview_range_m(spec.bridge.total_length_m());
     let x0 = args.x_start_m.unwrap_or(x0_default);
     let length = args.length_m.unwrap_or(x1_default - x0_default);
     let dx = args
         .dx_m
-        .unwrap_or_else(|| irregularity::default_dx_m(&spec.irregularity));
+        .unwrap_or_else(|| spec.irregularity.default_dx_m());
     if !x0.is_finite() {
         return Err(UsageError(format!("--x-start-m {x0}: must be a finite number")).into());
     }
@@ -66,8 +66,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
     }
     // A grid the spectrum cannot use comes from the arguments: exit 2.
-    let set =
-        irregularity::generate(&spec.irregularity, x0, x0 + length, dx).map_err(|e| match e {
+    let set = spec
+        .irregularity
+        .generate(x0, x0 + length, dx)
+        .map_err(|e| match e {
             Error::Irregularity(e) => anyhow::Error::from(UsageError(e.to_string())),
             other => anyhow::Error::from(other),
         })?;

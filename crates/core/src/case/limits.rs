@@ -5,6 +5,7 @@
 //! replaces it and the index reports the case file as its source.
 
 use super::{CaseError, Validator};
+use crate::indices::limits::{IndexKind, Limits};
 use serde::Deserialize;
 
 /// Limits of the bridge, safety and comfort indices (all optional).
@@ -57,7 +58,20 @@ impl LimitsSpec {
         Ok(())
     }
 
-    /// `(key, value)` of every limit, in declaration order.
+    /// The defaults of [`Limits::defaults`] with the limits given here
+    /// (assumed validated), each naming its key as its source.
+    pub fn limits(&self) -> Limits {
+        let mut limits = Limits::defaults();
+        for (kind, (key, value)) in IndexKind::ALL.iter().zip(self.entries()) {
+            if let Some(value) = value {
+                limits.set(*kind, value, format!("case: limits.{key}"));
+            }
+        }
+        limits
+    }
+
+    /// `(key, value)` of every limit, in declaration order (the order of
+    /// [`IndexKind::ALL`]).
     pub fn entries(&self) -> [(&'static str, Option<f64>); 14] {
         [
             (
@@ -128,6 +142,32 @@ mod tests {
                 assert_eq!(path, "limits.wheel_load_reduction_rate")
             }
             other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn overrides_replace_value_and_source() {
+        let spec = LimitsSpec {
+            sperling_vertical: Some(2.5),
+            ..Default::default()
+        };
+        let l = spec.limits();
+        let j = l.judge(IndexKind::SperlingVertical, "car1", 2.512, None);
+        assert_eq!(j.pass, Some(false));
+        assert_eq!(j.source, "case: limits.sperling_vertical");
+        assert_eq!(
+            l.get(IndexKind::SperlingLateral).map(|x| x.value),
+            Some(2.75)
+        );
+    }
+
+    #[test]
+    fn kind_order_matches_spec_keys() {
+        let spec = LimitsSpec::default();
+        for (k, (key, _)) in IndexKind::ALL.iter().zip(spec.entries()) {
+            let name = serde_json::to_value(k).unwrap();
+            let name = name.as_str().unwrap();
+            assert!(key.starts_with(name), "{key} vs {name}");
         }
     }
 }

@@ -1,5 +1,13 @@
 //! The case format (TOML): serde input types, loading with includes,
-//! dotted-path overrides and validation.
+//! dotted-path overrides, validation, and the translation of each table
+//! into the plain input of its physics module ([`build`]).
+//!
+//! One module per table: [`materials`], [`sections`], [`bridge`],
+//! [`modal`], [`damping`], [`train`], [`vehicle`],
+//! [`irregularity`], [`solver`], [`output`], [`limits`]. The larger ones
+//! keep their serde types (`spec`), the checks made when a case is read
+//! (`validate`) and the translation into physics inputs (`resolve`) apart.
+//! `case` depends on the physics modules, never the reverse.
 //!
 //! A [`Case`] keeps both the typed [`CaseSpec`] and the *resolved* TOML tree
 //! it came from (includes inlined, relative paths made absolute), so that a
@@ -11,16 +19,22 @@
 //! every key.
 
 pub mod bridge;
+pub mod build;
+pub mod damping;
 #[doc(hidden)]
 pub mod deser;
 mod error;
 pub mod irregularity;
 pub mod limits;
 mod load;
+pub mod materials;
+pub mod modal;
 pub mod output;
 pub mod overrides;
+pub mod sections;
 pub mod solver;
 pub mod suggest;
+pub mod train;
 pub mod validate;
 pub mod vehicle;
 
@@ -47,21 +61,21 @@ pub struct CaseSpec {
     pub title: String,
     /// Named materials referenced by sections.
     #[serde(default)]
-    pub materials: BTreeMap<String, bridge::MaterialSpec>,
+    pub materials: BTreeMap<String, materials::MaterialSpec>,
     /// Named cross-sections referenced by the bridge members.
     #[serde(default)]
-    pub sections: BTreeMap<String, bridge::SectionSpec>,
+    pub sections: BTreeMap<String, sections::SectionSpec>,
     /// The bridge: spans, track beams, bearings, piers, cross-beams, mesh.
     pub bridge: bridge::BridgeSpec,
     /// Modal reduction: modes to keep.
     #[serde(default)]
-    pub modal: bridge::ModalSpec,
+    pub modal: modal::ModalSpec,
     /// Bridge damping model.
     #[serde(default)]
-    pub damping: bridge::DampingSpec,
+    pub damping: damping::DampingSpec,
     /// The train (cars, speed, load); required by `run` and `sweep`.
     #[serde(default)]
-    pub train: Option<vehicle::TrainSpec>,
+    pub train: Option<train::TrainSpec>,
     /// The vehicle (one car), inline or resolved from `train.vehicle_file`.
     #[serde(default)]
     pub vehicle: Option<vehicle::VehicleSpec>,
@@ -92,7 +106,11 @@ impl CaseSpec {
             self.schema_version,
             format!("this version of monorail-vbi reads schema_version = {SCHEMA_VERSION}"),
         )?;
+        materials::validate(self, v)?;
+        sections::validate(self, v)?;
         bridge::validate(self, v)?;
+        modal::validate(&self.modal, v)?;
+        damping::validate(&self.damping, v)?;
         if let Some(t) = &self.train {
             t.validate(v, "train")?;
         }

@@ -53,6 +53,11 @@ impl<'a> Validator<'a> {
         )
     }
 
+    /// Unless `None`, a finite number > 0 (as [`Validator::positive`]).
+    pub fn opt_positive(&self, path: &str, v: Option<f64>, what: &str) -> Result<(), CaseError> {
+        v.map_or(Ok(()), |x| self.positive(path, x, what))
+    }
+
     /// A finite number >= 0.
     pub fn non_negative(&self, path: &str, v: f64, what: &str) -> Result<(), CaseError> {
         self.check(

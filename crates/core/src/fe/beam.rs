@@ -20,6 +20,19 @@
 
 use super::section::BeamProperties;
 use nalgebra::{SMatrix, SVector};
+use serde::Deserialize;
+
+/// Consistent or lumped element mass matrices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MassMatrix {
+    /// Consistent mass from the element shape functions (default).
+    #[default]
+    Consistent,
+    /// Diagonal (lumped) mass: half the translational mass and rotary
+    /// inertia of each element at each of its nodes.
+    Lumped,
+}
 
 /// 12 × 12 element matrix.
 pub type Mat12 = SMatrix<f64, 12, 12>;

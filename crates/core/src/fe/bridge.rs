@@ -8,13 +8,13 @@
 //! centres) at z_seat + bearing offset; pier columns on y = 0 with their
 //! feet at z_seat − cap − height.
 
+use super::FeError;
 use super::frame::Vec3;
-use super::model::{Group, Model, ModelBuilder, NodeRef, PointMass};
-use super::section::BeamProperties;
-use crate::case::bridge::{
-    BracingPattern, Continuity, ExpansionJoints, FixedEnd, MAX_NODES, PierBase, SupportKind,
+use super::input::{
+    BracingPattern, BridgeInput, Continuity, ExpansionJoints, FixedEnd, MAX_NODES, PierBase,
 };
-use crate::case::{CaseError, CaseSpec, Validator};
+use super::model::{Group, Model, ModelBuilder, NodeRef, PointMass};
+use super::section::{BeamProperties, Section};
 use nalgebra::Matrix3;
 
 /// The axis nodes of one track beam over one span.
@@ -75,34 +75,6 @@ pub struct BridgeModel {
     pub z_seat_m: f64,
 }
 
-struct Ctx<'a> {
-    spec: &'a CaseSpec,
-    v: &'a Validator<'a>,
-}
-
-impl Ctx<'_> {
-    fn props(&self, path: &str, name: &str) -> Result<BeamProperties, CaseError> {
-        crate::case::bridge::section_ref(self.spec, self.v, path, name)?;
-        let Some(section) = self.spec.sections.get(name) else {
-            return Err(self.v.error(path, name, "must name a section"));
-        };
-        let mpath = format!("sections.{name}.material");
-        let material = self.spec.materials.get(section.material()).ok_or_else(|| {
-            self.v.error(
-                &mpath,
-                format!("\"{}\"", section.material()),
-                "must name a material defined under [materials]",
-            )
-        })?;
-        let mut p = BeamProperties::from_spec(section, material);
-        if !self.spec.bridge.rotary_inertia {
-            p.rotary_y_kg_m = 0.0;
-            p.rotary_z_kg_m = 0.0;
-        }
-        Ok(p)
-    }
-}
-
 /// Equal subdivision of [a, b] into pieces no longer than `h`.
 fn subdivide(a: f64, b: f64, h: f64) -> usize {
     (((b - a) / h) - 1e-9).ceil().max(1.0) as usize
@@ -132,72 +104,77 @@ fn stations(mut f: Vec<f64>) -> Vec<f64> {
     f
 }
 
+/// Consistency of an input written in code (the case format checks its own
+/// keys before it builds one): every list as long as what it describes.
+fn check(b: &BridgeInput) -> Result<(), FeError> {
+    let bad = |what: String| Err(FeError::Build(what));
+    let n_spans = b.spans_m.len();
+    if n_spans == 0 {
+        return bad("the bridge has no span".into());
+    }
+    if b.supports.len() != n_spans + 1 {
+        return bad(format!(
+            "{} support kinds for {n_spans} span(s): one per span end ({}) is needed",
+            b.supports.len(),
+            n_spans + 1
+        ));
+    }
+    let n_piers = b.pier_supports().len();
+    match &b.piers {
+        Some(p) if p.heights_m.len() != n_piers => {
+            return bad(format!(
+                "{} pier heights for {n_piers} pier support(s)",
+                p.heights_m.len()
+            ));
+        }
+        None if n_piers > 0 => return bad(format!("{n_piers} pier support(s) but no piers")),
+        _ => {}
+    }
+    if let Some(s) = b.beam_spacing_m
+        && s <= 2.0 * b.half_width_m
+    {
+        return bad(format!(
+            "track beams {s} m apart are narrower than their width {} m",
+            2.0 * b.half_width_m
+        ));
+    }
+    if !(b.element_length_m.is_finite() && b.element_length_m > 0.0) {
+        return bad(format!("element length {} m", b.element_length_m));
+    }
+    Ok(())
+}
+
 impl BridgeModel {
-    /// Builds the bridge of `spec`; input errors name the key in `v`'s file.
-    pub fn build(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeModel, crate::Error> {
-        let ctx = Ctx { spec, v };
-        let b = &spec.bridge;
-        let beam_props = ctx.props("bridge.track_beam_section", &b.track_beam_section)?;
-        let sec = beam_props.section;
-        let tb = &b.track_beam_section;
-        let half_width = b
-            .half_width_m
-            .or(sec.width_m.map(|w| w / 2.0))
-            .ok_or_else(|| {
-                v.error(
-                    "bridge.half_width_m",
-                    "(missing)",
-                    format!("is required: section \"{tb}\" has no width_m"),
-                )
-            })?;
-        let running = b
-            .running_surface_height_m
-            .or(sec.top_above_axis_m)
-            .ok_or_else(|| {
-                v.error(
-                    "bridge.running_surface_height_m",
-                    "(missing)",
-                    format!("is required: section \"{tb}\" has no height_m"),
-                )
-            })?;
-        let bearing_offset = b
-            .bearings
-            .offset_below_axis_m
-            .or(sec.bottom_below_axis_m)
-            .unwrap_or(0.0);
-        let ys: Vec<f64> = match (b.track_beams, b.beam_spacing_m) {
-            (2, Some(s)) => {
-                v.check(
-                    s > 2.0 * half_width,
-                    "bridge.beam_spacing_m",
-                    s,
-                    format!("must exceed the track-beam width {} m", 2.0 * half_width),
-                )?;
-                vec![s / 2.0, -s / 2.0]
+    /// Meshes and assembles `input`. An input that is not consistent in
+    /// itself (list lengths, two beams closer than their width) and a mesh
+    /// beyond [`MAX_NODES`] are errors, as are degenerate elements.
+    pub fn build(input: &BridgeInput) -> Result<BridgeModel, FeError> {
+        let b = input;
+        check(b)?;
+        let props = |s: &Section| {
+            let mut p = BeamProperties::of(s);
+            if !b.rotary_inertia {
+                p.rotary_y_kg_m = 0.0;
+                p.rotary_z_kg_m = 0.0;
             }
-            _ => vec![0.0],
+            p
+        };
+        let beam_props = props(&b.track_beam);
+        let half_width = b.half_width_m;
+        let running = b.running_surface_height_m;
+        let bearing_offset = b.bearings.offset_below_axis_m;
+        let ys: Vec<f64> = match b.beam_spacing_m {
+            Some(s) => vec![s / 2.0, -s / 2.0],
+            None => vec![0.0],
         };
         let n_spans = b.spans_m.len();
         let mut support_x = vec![0.0];
         for l in &b.spans_m {
             support_x.push(support_x.last().copied().unwrap_or(0.0) + l);
         }
-        let kinds = b.support_kinds();
-        let pier_supports: Vec<usize> = (0..=n_spans)
-            .filter(|j| kinds.get(*j) == Some(&SupportKind::Pier))
-            .collect();
+        let pier_supports = b.pier_supports();
         let pier_heights: Vec<f64> = match &b.piers {
-            Some(p) => pier_supports
-                .iter()
-                .enumerate()
-                .map(|(i, _)| {
-                    p.heights_m
-                        .get(i)
-                        .or(p.heights_m.first())
-                        .copied()
-                        .unwrap_or(0.0)
-                })
-                .collect(),
+            Some(p) => p.heights_m.clone(),
             None => vec![],
         };
         let cap = b.piers.as_ref().map_or(0.0, |p| p.cap_height_m);
@@ -256,12 +233,12 @@ impl BridgeModel {
                 }
                 _ => 0,
             };
-        v.check(
-            estimate <= MAX_NODES,
-            "bridge.element_length_m",
-            h,
-            format!("is too small: the mesh would exceed {MAX_NODES} nodes"),
-        )?;
+        if estimate > MAX_NODES {
+            return Err(FeError::TooManyNodes {
+                nodes: estimate,
+                limit: MAX_NODES,
+            });
+        }
 
         let mut mb = ModelBuilder::new();
         let shear = b.shear_deformation;
@@ -326,7 +303,7 @@ impl BridgeModel {
         // Piers.
         let mut piers = Vec::new();
         if let Some(p) = &b.piers {
-            let props = ctx.props("bridge.piers.section", &p.section)?;
+            let props = props(&p.section);
             for (i, &j) in pier_supports.iter().enumerate() {
                 let height = pier_heights[i];
                 let x = support_x[j];
@@ -374,7 +351,11 @@ impl BridgeModel {
                 .map(|p| NodeRef::offset(p.top_node, Vec3::new(0.0, y, p.cap_height_m)))
         };
         let bearing = |mb: &mut ModelBuilder, node: usize, support: usize, y: f64, fixed: bool| {
-            let comps = b.bearings.components(fixed).map(|(r, _)| r);
+            let comps = if fixed {
+                b.bearings.fixed
+            } else {
+                b.bearings.free
+            };
             mb.connect(
                 NodeRef::offset(node, Vec3::new(0.0, 0.0, -bearing_offset)),
                 seat(support, y),
@@ -443,8 +424,8 @@ impl BridgeModel {
         }
         if geometry.len() == 2 {
             let (g0, g1) = (&geometry[0], &geometry[1]);
-            for (ci, c) in b.cross_beams.iter().enumerate() {
-                let props = ctx.props(&format!("bridge.cross_beams[{ci}].section"), &c.section)?;
+            for c in &b.cross_beams {
+                let props = props(&c.section);
                 for (si, x) in
                     positions(&b.spans_m, &support_x, c.spans.as_ref(), &c.span_fractions)
                 {
@@ -472,7 +453,7 @@ impl BridgeModel {
                 }
             }
             if let Some(br) = &b.bracing {
-                let props = ctx.props("bridge.bracing.section", &br.section)?;
+                let props = props(&br.section);
                 let dz = br.z_offset_m;
                 let p0 = |n: usize| NodeRef::offset(n, Vec3::new(0.0, -half_width, dz));
                 let p1 = |n: usize| NodeRef::offset(n, Vec3::new(0.0, half_width, dz));
@@ -509,7 +490,7 @@ impl BridgeModel {
             }
         }
 
-        let model = mb.build().map_err(crate::Error::Fe)?;
+        let model = mb.build()?;
         Ok(BridgeModel {
             model,
             track_beams: geometry,
@@ -532,5 +513,123 @@ impl BridgeModel {
     /// Total mass, kg.
     pub fn total_mass_kg(&self) -> f64 {
         self.model.total_mass_kg
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fe::{
+        CrossBeams, Diaphragms, Material, Rectangle, SectionShape, StaticSolver, SupportKind,
+    };
+
+    /// E, G (ν = 0.2) and ρ of C30 concrete.
+    const C30: Material = Material {
+        youngs_modulus_pa: 3.0e10,
+        shear_modulus_pa: 3.0e10 / 2.4,
+        density_kg_per_m3: 2500.0,
+    };
+
+    fn rectangle(width_m: f64, height_m: f64) -> Section {
+        Section::new(
+            SectionShape::Rectangle(Rectangle { width_m, height_m }),
+            C30,
+        )
+    }
+
+    /// A 20 m simple span of a solid 0.6 m × 1.2 m beam under a point load
+    /// P at mid-span: δ = PL³/(48EI) + PL/(4κGA) (Timoshenko beam, κ = 5/6),
+    /// vertically (I_y) and laterally (I_z). The element is exact at its
+    /// nodes for nodal loads, so the tolerance is round-off.
+    #[test]
+    fn a_simple_span_input_deflects_as_the_timoshenko_closed_form() {
+        let (l, w, h, p) = (20.0, 0.6, 1.2, 1.0e5);
+        let input = BridgeInput::simple_span(l, rectangle(w, h), w / 2.0, h / 2.0, 0.5);
+        let bridge = BridgeModel::build(&input).unwrap();
+        assert_eq!(bridge.support_x_m, [0.0, l]);
+        let nodes = &bridge.track_beams[0].spans[0].nodes;
+        let mid = nodes[nodes.len() / 2];
+        assert!((bridge.model.nodes[mid].x - l / 2.0).abs() < 1e-12);
+        let solver = StaticSolver::new(&bridge.model).unwrap();
+        let (e, g, a) = (C30.youngs_modulus_pa, C30.shear_modulus_pa, w * h);
+        for (dof, i) in [(2, w * h.powi(3) / 12.0), (1, h * w.powi(3) / 12.0)] {
+            let mut load = vec![0.0; bridge.n_full()];
+            load[6 * mid + dof] = -p;
+            let u = solver.solve(&load);
+            let exact = p * l.powi(3) / (48.0 * e * i) + p * l / (4.0 * g * 5.0 / 6.0 * a);
+            let got = -u[6 * mid + dof];
+            assert!(
+                (got / exact - 1.0).abs() < 1e-9,
+                "DOF {dof}: {got} vs {exact}"
+            );
+        }
+    }
+
+    /// Two track beams with diaphragms and cross-beams: a rigid vertical
+    /// translation carries the members' ρA times their lengths plus the
+    /// point masses (cross-beams run between the inner side faces,
+    /// s − 2·half-width long), through the assembled element masses.
+    #[test]
+    fn two_beams_with_diaphragms_and_cross_beams_carry_their_mass() {
+        let (l, s, hw) = (16.0, 2.0, 0.3);
+        let mut input = BridgeInput::simple_span(l, rectangle(2.0 * hw, 1.2), hw, 0.6, 0.5);
+        input.spans_m = vec![l, l];
+        input.supports = vec![SupportKind::Abutment; 3];
+        input.beam_spacing_m = Some(s);
+        input.diaphragms = vec![Diaphragms {
+            span_fractions: vec![0.25, 0.75],
+            mass_kg: 1500.0,
+            inertia_kg_m2: [0.0; 3],
+            spans: None,
+        }];
+        input.cross_beams = vec![CrossBeams {
+            section: rectangle(0.4, 0.8),
+            span_fractions: vec![0.5],
+            z_offset_m: 0.0,
+            spans: Some(vec![1]),
+        }];
+        let bridge = BridgeModel::build(&input).unwrap();
+        assert_eq!(bridge.track_beams.len(), 2);
+        assert_eq!(bridge.track_beams[1].y_m, -s / 2.0);
+        let rho = C30.density_kg_per_m3;
+        let beams = 2.0 * 2.0 * l * rho * (2.0 * hw * 1.2);
+        let diaphragms = 2.0 * 2.0 * 2.0 * 1500.0;
+        let cross = rho * 0.4 * 0.8 * (s - 2.0 * hw);
+        let exact = beams + diaphragms + cross;
+        let m = &bridge.model;
+        let r = m.rigid_translation(2);
+        for got in [bridge.total_mass_kg(), m.mass_inner(&r, &r)] {
+            assert!((got / exact - 1.0).abs() < 1e-12, "{got} vs {exact}");
+        }
+    }
+
+    /// An input that does not fit together names what is wrong; a mesh
+    /// beyond the node limit is its own error.
+    #[test]
+    fn inconsistent_inputs_and_huge_meshes_are_errors() {
+        let base = BridgeInput::simple_span(20.0, rectangle(0.6, 1.2), 0.3, 0.6, 0.5);
+        let mut bad = base.clone();
+        bad.supports.pop();
+        assert!(
+            matches!(BridgeModel::build(&bad), Err(FeError::Build(m)) if m.contains("support")),
+        );
+        let mut narrow = base.clone();
+        narrow.beam_spacing_m = Some(0.5);
+        assert!(matches!(
+            BridgeModel::build(&narrow),
+            Err(FeError::Build(_))
+        ));
+        let mut piers = base.clone();
+        piers.supports = vec![SupportKind::Pier; 2];
+        assert!(matches!(BridgeModel::build(&piers), Err(FeError::Build(_))));
+        let mut fine = base;
+        fine.element_length_m = 1e-5;
+        assert!(matches!(
+            BridgeModel::build(&fine),
+            Err(FeError::TooManyNodes {
+                limit: MAX_NODES,
+                ..
+            })
+        ));
     }
 }

@@ -5,12 +5,12 @@
 //! Full DOF numbering: 6·node + (ux, uy, uz, rx, ry, rz), global axes.
 
 use super::FeError;
-use super::beam::{self, LocalBlock, Mat12};
+use super::beam::{self, LocalBlock, MassMatrix, Mat12};
 use super::constraint::DofMap;
 use super::frame::{Mat6, Vec3, member_frame, offset_map, rotate6};
+use super::restraint::Restraint;
 use super::section::BeamProperties;
 use super::sparse::{SparseMatrix, from_triplets};
-use crate::case::bridge::{MassMatrix, Restraint};
 use faer::sparse::Triplet;
 use nalgebra::{Matrix3, SMatrix, SVector};
 

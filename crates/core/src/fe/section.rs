@@ -2,9 +2,93 @@
 //! solid rectangle (St Venant series), combined with a material into the
 //! beam properties the element needs.
 
-use crate::case::bridge::{
-    BoxSectionSpec, ExplicitSectionSpec, MaterialSpec, RectangleSectionSpec, SectionSpec,
-};
+/// An isotropic linear-elastic material, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Material {
+    /// Young's modulus E, Pa.
+    pub youngs_modulus_pa: f64,
+    /// Shear modulus G, Pa.
+    pub shear_modulus_pa: f64,
+    /// Mass density ρ, kg/m³.
+    pub density_kg_per_m3: f64,
+}
+
+/// A hollow rectangular box with two webs (outer dimensions and wall
+/// thicknesses, m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HollowBox {
+    /// Outer width along local y, m.
+    pub outer_width_m: f64,
+    /// Outer height along local z, m.
+    pub outer_height_m: f64,
+    /// Thickness of each of the two webs, m.
+    pub web_thickness_m: f64,
+    /// Thickness of the top flange, m.
+    pub top_flange_thickness_m: f64,
+    /// Thickness of the bottom flange, m.
+    pub bottom_flange_thickness_m: f64,
+}
+
+/// A solid rectangle `width_m` (local y) × `height_m` (local z).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rectangle {
+    /// Width along local y, m.
+    pub width_m: f64,
+    /// Height along local z, m.
+    pub height_m: f64,
+}
+
+/// The geometry of a cross-section.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SectionShape {
+    /// Properties given as they are.
+    Explicit(SectionProperties),
+    /// Hollow box; properties computed ([`SectionProperties::hollow_box`]).
+    HollowBox(HollowBox),
+    /// Solid rectangle; properties computed ([`SectionProperties::rectangle`]).
+    Rectangle(Rectangle),
+}
+
+impl SectionShape {
+    /// The geometric properties of the shape.
+    pub fn properties(&self) -> SectionProperties {
+        match self {
+            SectionShape::Explicit(p) => *p,
+            SectionShape::HollowBox(b) => SectionProperties::hollow_box(b),
+            SectionShape::Rectangle(r) => SectionProperties::rectangle(r),
+        }
+    }
+}
+
+/// A member's cross-section: shape, material and how its mass is taken.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Section {
+    /// Geometry.
+    pub shape: SectionShape,
+    /// Material.
+    pub material: Material,
+    /// Mass per metre replacing ρA, kg/m (`None`: ρA).
+    pub mass_per_length_kg_per_m: Option<f64>,
+    /// Polar mass moment per metre replacing ρ(I_y + I_z), kg·m²/m
+    /// (`None`: ρ(I_y + I_z)).
+    pub polar_mass_moment_kg_m: Option<f64>,
+    /// Non-structural mass per metre added to the mass, kg/m.
+    pub added_mass_kg_per_m: f64,
+}
+
+impl Section {
+    /// A section of `shape` in `material` whose mass is ρA, with nothing
+    /// added.
+    pub fn new(shape: SectionShape, material: Material) -> Self {
+        Section {
+            shape,
+            material,
+            mass_per_length_kg_per_m: None,
+            polar_mass_moment_kg_m: None,
+            added_mass_kg_per_m: 0.0,
+        }
+    }
+}
 
 /// Timoshenko's shear coefficient of a solid rectangle, κ = 5/6, also the
 /// default of explicit sections without a shear area.
@@ -44,7 +128,7 @@ impl SectionProperties {
     /// mid-line (thin-walled closed section); shear areas: the two webs
     /// between flange mid-lines for vertical shear, the two flanges between
     /// web mid-lines for lateral shear.
-    pub fn hollow_box(b: &BoxSectionSpec) -> Self {
+    pub fn hollow_box(b: &HollowBox) -> Self {
         let (w, h) = (b.outer_width_m, b.outer_height_m);
         let (tw, tt, tb) = (
             b.web_thickness_m,
@@ -78,7 +162,7 @@ impl SectionProperties {
     /// Properties of a solid rectangle `width` (local y) × `height` (local z).
     /// J from St Venant's series (Timoshenko & Goodier, *Theory of
     /// Elasticity*, §109); κ = 5/6.
-    pub fn rectangle(r: &RectangleSectionSpec) -> Self {
+    pub fn rectangle(r: &Rectangle) -> Self {
         let (w, h) = (r.width_m, r.height_m);
         let area = w * h;
         SectionProperties {
@@ -92,25 +176,6 @@ impl SectionProperties {
             height_m: Some(h),
             top_above_axis_m: Some(h / 2.0),
             bottom_below_axis_m: Some(h / 2.0),
-        }
-    }
-
-    /// Properties as given (validated beforehand).
-    pub fn explicit(e: &ExplicitSectionSpec) -> Self {
-        let shear = |area: Option<f64>, coef: Option<f64>| {
-            area.unwrap_or(coef.unwrap_or(RECTANGLE_SHEAR_COEFFICIENT) * e.area_m2)
-        };
-        SectionProperties {
-            area_m2: e.area_m2,
-            i_y_m4: e.i_y_m4,
-            i_z_m4: e.i_z_m4,
-            torsion_constant_m4: e.torsion_constant_m4,
-            shear_area_y_m2: shear(e.shear_area_y_m2, e.shear_coefficient_y),
-            shear_area_z_m2: shear(e.shear_area_z_m2, e.shear_coefficient_z),
-            width_m: e.width_m,
-            height_m: e.height_m,
-            top_above_axis_m: e.height_m.map(|h| h / 2.0),
-            bottom_below_axis_m: e.height_m.map(|h| h / 2.0),
         }
     }
 }
@@ -150,36 +215,21 @@ pub struct BeamProperties {
 }
 
 impl BeamProperties {
-    /// Combines a section spec with its material.
-    pub fn from_spec(section: &SectionSpec, material: &MaterialSpec) -> Self {
-        let rho = material.density_kg_per_m3;
-        let (props, added, mass_override, polar_override) = match section {
-            SectionSpec::Explicit(e) => (
-                SectionProperties::explicit(e),
-                e.added_mass_kg_per_m,
-                e.mass_per_length_kg_per_m,
-                e.polar_mass_moment_kg_m,
-            ),
-            SectionSpec::Box(b) => (
-                SectionProperties::hollow_box(b),
-                b.added_mass_kg_per_m,
-                None,
-                None,
-            ),
-            SectionSpec::Rectangle(r) => (
-                SectionProperties::rectangle(r),
-                r.added_mass_kg_per_m,
-                None,
-                None,
-            ),
-        };
+    /// The properties of a member of `section`.
+    pub fn of(section: &Section) -> Self {
+        let m = section.material;
+        let rho = m.density_kg_per_m3;
+        let props = section.shape.properties();
         Self::new(
-            material.youngs_modulus_pa,
-            material.shear_modulus(),
+            m.youngs_modulus_pa,
+            m.shear_modulus_pa,
             rho,
             props,
-            mass_override.unwrap_or(rho * props.area_m2) + added,
-            polar_override,
+            section
+                .mass_per_length_kg_per_m
+                .unwrap_or(rho * props.area_m2)
+                + section.added_mass_kg_per_m,
+            section.polar_mass_moment_kg_m,
         )
     }
 
@@ -235,14 +285,12 @@ mod tests {
     #[test]
     fn box_properties_by_hand() {
         // 0.85 x 1.5 box, webs 0.2, flanges 0.25 (equal: centroid at mid-height).
-        let b = BoxSectionSpec {
-            material: "c".into(),
+        let b = HollowBox {
             outer_width_m: 0.85,
             outer_height_m: 1.5,
             web_thickness_m: 0.2,
             top_flange_thickness_m: 0.25,
             bottom_flange_thickness_m: 0.25,
-            added_mass_kg_per_m: 0.0,
         };
         let p = SectionProperties::hollow_box(&b);
         // Hand values: A = 0.85·1.5 − 0.45·1.0 = 0.825 m²;
@@ -258,7 +306,7 @@ mod tests {
         assert!(rel(p.top_above_axis_m.unwrap(), 0.75) < 1e-14);
         // Unequal flanges: centroid by hand. Top 0.3, bottom 0.2: inner 0.45 x 1.0
         // from 0.2 to 1.2. A = 1.275 − 0.45 = 0.825; zc = (1.275·0.75 − 0.45·0.7)/0.825.
-        let b2 = BoxSectionSpec {
+        let b2 = HollowBox {
             top_flange_thickness_m: 0.3,
             bottom_flange_thickness_m: 0.2,
             ..b
@@ -275,14 +323,12 @@ mod tests {
     fn thin_box_approaches_the_thin_walled_closed_form() {
         // Thin square tube, side a, wall t: J → a³ t (Bredt), I → 2 a³ t / 3.
         let (a, t) = (1.0, 0.001);
-        let b = BoxSectionSpec {
-            material: "s".into(),
+        let b = HollowBox {
             outer_width_m: a + t,
             outer_height_m: a + t,
             web_thickness_m: t,
             top_flange_thickness_m: t,
             bottom_flange_thickness_m: t,
-            added_mass_kg_per_m: 0.0,
         };
         let p = SectionProperties::hollow_box(&b);
         assert!(rel(p.torsion_constant_m4, a.powi(3) * t) < 1e-12);

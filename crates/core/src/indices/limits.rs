@@ -1,7 +1,7 @@
 //! The limits table: each index with its default limit and the standard it
-//! comes from, overridable by the case (`[limits]`,
-//! [`crate::case::limits::LimitsSpec`]), and the judgement of a value
-//! (utilisation, pass/fail, grade).
+//! comes from, overridable ([`Limits::set`]; a case does it from
+//! `[limits]`), and the judgement of a value (utilisation, pass/fail,
+//! grade).
 //!
 //! | index | default limit | source |
 //! |---|---|---|
@@ -27,7 +27,6 @@
 //! lost the per-mille sign.
 
 use super::iso2631::comfort_reaction;
-use crate::case::limits::LimitsSpec;
 
 /// An index that has a limit in the table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
@@ -64,7 +63,7 @@ pub enum IndexKind {
 }
 
 impl IndexKind {
-    /// Every kind, in table order (the order of [`LimitsSpec::entries`]).
+    /// Every kind, in table order.
     pub const ALL: [IndexKind; 14] = [
         IndexKind::BridgeVerticalDeflection,
         IndexKind::BridgeLateralDeflection,
@@ -230,18 +229,13 @@ impl Limits {
         Self { table }
     }
 
-    /// The defaults with the case's overrides applied (assumed validated).
-    pub fn from_spec(spec: &LimitsSpec) -> Self {
-        let mut limits = Self::defaults();
-        for (kind, (key, value)) in IndexKind::ALL.iter().zip(spec.entries()) {
-            if let Some(value) = value {
-                limits.table[kind.position()] = Some(Limit {
-                    value,
-                    source: format!("case: limits.{key}"),
-                });
-            }
-        }
-        limits
+    /// Replaces the limit of `kind` (a finite value > 0; for span-ratio
+    /// kinds the ratio n of L/n) and names where it comes from.
+    pub fn set(&mut self, kind: IndexKind, value: f64, source: impl Into<String>) {
+        self.table[kind.position()] = Some(Limit {
+            value,
+            source: source.into(),
+        });
     }
 
     /// The limit entry of `kind`.
@@ -311,28 +305,25 @@ mod tests {
     }
 
     #[test]
-    fn overrides_replace_value_and_source() {
-        let spec = LimitsSpec {
-            sperling_vertical: Some(2.5),
-            ..Default::default()
-        };
-        let l = Limits::from_spec(&spec);
-        let j = l.judge(IndexKind::SperlingVertical, "car1", 2.512, None);
-        assert_eq!(j.pass, Some(false));
-        assert_eq!(j.source, "case: limits.sperling_vertical");
-        assert_eq!(
-            l.get(IndexKind::SperlingLateral).map(|x| x.value),
-            Some(2.75)
+    fn a_set_limit_replaces_value_and_source() {
+        let mut l = Limits::defaults();
+        l.set(
+            IndexKind::BridgeVerticalDeflection,
+            1000.0,
+            "a project rule",
         );
-    }
-
-    #[test]
-    fn kind_order_matches_spec_keys() {
-        let spec = LimitsSpec::default();
-        for (k, (key, _)) in IndexKind::ALL.iter().zip(spec.entries()) {
-            let name = serde_json::to_value(k).unwrap();
-            let name = name.as_str().unwrap();
-            assert!(key.starts_with(name), "{key} vs {name}");
-        }
+        let v = l.limit_value(IndexKind::BridgeVerticalDeflection, Some(22.0));
+        assert!((v.unwrap() - 0.022).abs() < 1e-15);
+        let j = l.judge(
+            IndexKind::BridgeVerticalDeflection,
+            "span1",
+            -0.025,
+            Some(22.0),
+        );
+        assert_eq!((j.pass, j.source.as_str()), (Some(false), "a project rule"));
+        assert_eq!(
+            l.get(IndexKind::BridgeLateralDeflection).map(|x| x.value),
+            Some(4000.0)
+        );
     }
 }

@@ -1,5 +1,5 @@
-//! From an [`IrregularitySpec`] to a [`ProfileSet`]: which spectrum and
-//! which random stream feed each tyre path.
+//! From a [`ProfileRequest`] to a [`ProfileSet`]: which spectrum and which
+//! random stream feed each tyre path.
 //!
 //! - `iso8608`: every path gets an independent sample of the same spectrum
 //!   (seed 001 applies road roughness both vertically and laterally), or
@@ -16,35 +16,28 @@
 //! same seed and spectrum see the same track.
 
 use super::aar::{AarParams, TrackQuantity, surfaces_from_track};
-use super::iso8608::{Iso8608, class_gd_n0_m3};
-use super::lee_kim::{self, LeeKim};
 use super::measured::read_csv;
 use super::profile::{GenerationInfo, Grid, Profile, ProfileSet};
+use super::request::{LeftRight, MeasuredRequest, ProfileRequest, Sampling, SamplingMethod};
 use super::synthesis::{Band, OneSidedPsd, TrigSeries, fft_sample};
 use super::{IrregularityError, TrackPath};
 use crate::Error;
-use crate::case::irregularity::{
-    AarSpec, IrregularitySpec, LeftRight, MeasuredSpec, Sampling, SamplingMethod,
-};
-use crate::case::{CaseSpec, Validator};
-use std::path::Path;
 
 /// Margin before and after the bridge of the preview range, m.
 pub const PREVIEW_MARGIN_M: f64 = 100.0;
 
 /// The range `monorail-vbi profile` writes by default: x from −100 m to the
-/// total bridge length (sum of `bridge.spans_m`) + 100 m. A fixed preview,
-/// not the range a run samples (`simulate::prepare` covers the tyres' path
-/// over the run's window, ±1 m).
-pub fn preview_range_m(case: &CaseSpec) -> (f64, f64) {
-    let length: f64 = case.bridge.spans_m.iter().sum();
-    (-PREVIEW_MARGIN_M, length + PREVIEW_MARGIN_M)
+/// bridge length (the sum of its spans, `bridge_length_m`) + 100 m. A fixed
+/// preview, not the range a run samples (`simulate::prepare` covers the
+/// tyres' path over the run's window, ±1 m).
+pub fn preview_range_m(bridge_length_m: f64) -> (f64, f64) {
+    (-PREVIEW_MARGIN_M, bridge_length_m + PREVIEW_MARGIN_M)
 }
 
-/// A grid spacing that resolves the spec: 0.05 m, or a tenth of the
+/// A grid spacing that resolves the request: 0.05 m, or a tenth of the
 /// shortest wavelength if that is finer.
-pub fn default_dx_m(spec: &IrregularitySpec) -> f64 {
-    let fine = spec
+pub fn default_dx_m(request: &ProfileRequest) -> f64 {
+    let fine = request
         .sampling()
         .map_or(f64::INFINITY, |s| s.wavelength_min_m / 10.0);
     fine.min(0.05)
@@ -61,43 +54,54 @@ pub const MAX_NODES: u64 = 10_000_000;
 /// same `dx_m` give bit-identical values on the nodes they share; with `fft`
 /// a different range or spacing gives another, statistically equivalent,
 /// sample. `none` returns zero profiles without storage. A measured file is
-/// read here; it and a spec that fails validation (one built in code) are
-/// [`Error::Case`].
+/// read here; a file that cannot be read or parsed is [`Error::Case`] (it
+/// is the user's input). The request is taken as valid (the case format
+/// checks its keys before it builds one).
 pub fn generate(
-    spec: &IrregularitySpec,
+    request: &ProfileRequest,
     x_start_m: f64,
     x_end_m: f64,
     dx_m: f64,
 ) -> Result<ProfileSet, Error> {
-    // Specs built in code skip the loader's checks: run them here.
-    spec.validate(&Validator::new("<irregularity spec>"), "irregularity")?;
     let (grid, j0) = lattice(x_start_m, x_end_m, dx_m)?;
     type Psds = [Box<dyn OneSidedPsd>; 6];
-    let (sampling, left_right, psds): (Sampling, LeftRight, Psds) = match spec {
-        IrregularitySpec::None(_) => return Ok(ProfileSet::zero(grid)),
-        IrregularitySpec::Aar(s) => return Ok(aar_paths(s, grid, j0)?),
-        IrregularitySpec::Measured(s) => return measured_paths(s, grid),
-        IrregularitySpec::Iso8608(s) => {
-            let psd = Iso8608 {
-                gd_n0_m3: s.gd_n0_m3.or(s.class.map(class_gd_n0_m3)).unwrap_or(0.0),
-                waviness: s.waviness,
-            };
-            let psds = std::array::from_fn(|_| Box::new(psd) as Box<dyn OneSidedPsd>);
-            (s.sampling(), s.left_right, psds)
+    let (sampling, left_right, psds): (&Sampling, LeftRight, Psds) = match request {
+        ProfileRequest::None => return Ok(ProfileSet::zero(grid)),
+        ProfileRequest::Aar { params, sampling } => {
+            return Ok(aar_paths(params, sampling, grid, j0)?);
         }
-        IrregularitySpec::LeeKim(s) => {
-            let u = s.frequency_unit;
-            let run = LeeKim::from_spec(lee_kim::RUNNING, &s.running, u);
-            let guide = LeeKim::from_spec(lee_kim::GUIDE, &s.guide, u);
-            let stab = LeeKim::from_spec(lee_kim::STABILIZING, &s.stabilizing, u);
-            let family = [run, run, guide, guide, stab, stab];
+        ProfileRequest::Measured(m) => return measured_paths(m, grid),
+        ProfileRequest::Iso8608 {
+            spectrum,
+            left_right,
+            sampling,
+        } => {
+            let psd = *spectrum;
+            let psds = std::array::from_fn(|_| Box::new(psd) as Box<dyn OneSidedPsd>);
+            (sampling, *left_right, psds)
+        }
+        ProfileRequest::LeeKim {
+            running,
+            guide,
+            stabilizing,
+            left_right,
+            sampling,
+        } => {
+            let family = [
+                *running,
+                *running,
+                *guide,
+                *guide,
+                *stabilizing,
+                *stabilizing,
+            ];
             let psds = family.map(|p| Box::new(p) as Box<dyn OneSidedPsd>);
-            (s.sampling(), s.left_right, psds)
+            (sampling, *left_right, psds)
         }
     };
     Ok(per_path(
-        spec.kind(),
-        &sampling,
+        request.kind(),
+        sampling,
         left_right,
         &psds,
         grid,
@@ -218,7 +222,7 @@ fn finish(
     let mut rms = [0.0; 6];
     for p in TrackPath::ALL {
         let i = p.index();
-        if s.paths.iter().any(|n| n == p.name()) {
+        if s.paths.contains(&p) {
             profiles[i].scale(s.amplitude_scale);
             rms[i] = s.amplitude_scale * variances[i].sqrt();
         } else {
@@ -251,7 +255,7 @@ fn per_path(
     for p in TrackPath::ALL {
         let i = p.index();
         variances[i] = band.variance_m2(&*psds[i]);
-        if !s.paths.iter().any(|n| n == p.name()) {
+        if !s.paths.contains(&p) {
             continue;
         }
         // Left paths have even indices; an identical right path reuses the
@@ -273,27 +277,17 @@ fn per_path(
 }
 
 /// AAR: four track quantities → six paths by seed 001 eq 5.
-fn aar_paths(spec: &AarSpec, grid: Grid, j0: i64) -> Result<ProfileSet, IrregularityError> {
-    let s = spec.sampling();
+fn aar_paths(
+    params: &AarParams,
+    s: &Sampling,
+    grid: Grid,
+    j0: i64,
+) -> Result<ProfileSet, IrregularityError> {
     let mut info = GenerationInfo::default();
-    let band = band_for(&s, grid, &mut info)?;
-    let base = AarParams::class(spec.class).unwrap_or(AarParams {
-        a_v_cm2_rad_per_m: 0.0,
-        a_a_cm2_rad_per_m: 0.0,
-        omega_s_rad_per_m: 1.0,
-        omega_c_rad_per_m: 1.0,
-        safety_factor: 0.0,
-    });
-    let params = AarParams {
-        a_v_cm2_rad_per_m: spec.a_v_cm2_rad_per_m.unwrap_or(base.a_v_cm2_rad_per_m),
-        a_a_cm2_rad_per_m: spec.a_a_cm2_rad_per_m.unwrap_or(base.a_a_cm2_rad_per_m),
-        omega_s_rad_per_m: spec.omega_s_rad_per_m.unwrap_or(base.omega_s_rad_per_m),
-        omega_c_rad_per_m: spec.omega_c_rad_per_m.unwrap_or(base.omega_c_rad_per_m),
-        safety_factor: spec.safety_factor,
-    };
+    let band = band_for(s, grid, &mut info)?;
     // Only the quantities some requested path needs are sampled: vertical
     // and cross-level feed the running paths, alignment and gauge the rest.
-    let wanted = |p: TrackPath| s.paths.iter().any(|n| n == p.name());
+    let wanted = |p: TrackPath| s.paths.contains(&p);
     let need_z = wanted(TrackPath::RunningLeft) || wanted(TrackPath::RunningRight);
     let need_y = TrackPath::ALL[2..].iter().any(|&p| wanted(p));
     let mut var = [0.0; 4];
@@ -303,7 +297,7 @@ fn aar_paths(spec: &AarSpec, grid: Grid, j0: i64) -> Result<ProfileSet, Irregula
         var[i] = band.variance_m2(&psd);
         let lateral = matches!(c, TrackQuantity::Alignment | TrackQuantity::Gauge);
         q.push(if (lateral && need_y) || (!lateral && need_z) {
-            sample(&psd, &s, band, grid, j0, 8 + i as u64, &mut info)
+            sample(&psd, s, band, grid, j0, 8 + i as u64, &mut info)
         } else {
             (vec![0.0; grid.n], vec![0.0; grid.n])
         });
@@ -335,19 +329,19 @@ fn aar_paths(spec: &AarSpec, grid: Grid, j0: i64) -> Result<ProfileSet, Irregula
     // Independent quantities: var(u ± w/2) = var u + var w / 4.
     let (vzz, vyy) = (vz + 0.25 * vphi, vy + 0.25 * vg);
     let variances = [vzz, vzz, vyy, vyy, vyy, vyy];
-    Ok(finish("aar", &s, grid, profiles, variances, info))
+    Ok(finish("aar", s, grid, profiles, variances, info))
 }
 
 /// Measured: read, resample, scale.
-fn measured_paths(spec: &MeasuredSpec, grid: Grid) -> Result<ProfileSet, Error> {
-    let data = read_csv(Path::new(&spec.file))?;
+fn measured_paths(m: &MeasuredRequest, grid: Grid) -> Result<ProfileSet, Error> {
+    let data = read_csv(&m.file)?;
     let mut info = GenerationInfo {
         kind: "measured".into(),
         ..GenerationInfo::default()
     };
     let (first, last) = (
-        data.x_m()[0] + spec.x_offset_m,
-        data.x_m()[data.x_m().len() - 1] + spec.x_offset_m,
+        data.x_m()[0] + m.x_offset_m,
+        data.x_m()[data.x_m().len() - 1] + m.x_offset_m,
     );
     if grid.x0_m < first || grid.x_end_m() > last {
         info.notes.push(format!(
@@ -364,8 +358,8 @@ fn measured_paths(spec: &MeasuredSpec, grid: Grid) -> Result<ProfileSet, Error> 
     }
     let mut profiles: [Profile; 6] = Default::default();
     for p in TrackPath::ALL {
-        if let Some(mut prof) = data.resample(p, spec.x_offset_m, grid) {
-            prof.scale(spec.amplitude_scale);
+        if let Some(mut prof) = data.resample(p, m.x_offset_m, grid) {
+            prof.scale(m.amplitude_scale);
             profiles[p.index()] = prof;
         }
     }
@@ -375,18 +369,30 @@ fn measured_paths(spec: &MeasuredSpec, grid: Grid) -> Result<ProfileSet, Error> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::case::Case;
+    use crate::irregularity::iso8608::{Iso8608, IsoClass, class_gd_n0_m3};
+    use crate::irregularity::lee_kim::{FrequencyUnit, LeeKim};
 
-    fn spec(irr: &str) -> IrregularitySpec {
-        let text = format!(
-            "{}[irregularity]\n{irr}\n",
-            crate::case::bridge::MINIMAL_BRIDGE_TOML
-        );
-        Case::from_toml_str(&text, "case.toml", "/tmp")
-            .unwrap()
-            .spec()
-            .irregularity
-            .clone()
+    fn sampling(paths: &[TrackPath], amplitude_scale: f64) -> Sampling {
+        Sampling {
+            seed: 7,
+            amplitude_scale,
+            wavelength_min_m: 0.5,
+            wavelength_max_m: 100.0,
+            method: SamplingMethod::TrigSeries,
+            n_frequencies: 1000,
+            paths: paths.to_vec(),
+        }
+    }
+
+    fn iso_b(paths: &[TrackPath], amplitude_scale: f64, left_right: LeftRight) -> ProfileRequest {
+        ProfileRequest::Iso8608 {
+            spectrum: Iso8608 {
+                gd_n0_m3: class_gd_n0_m3(IsoClass::B),
+                waviness: 2.0,
+            },
+            left_right,
+            sampling: sampling(paths, amplitude_scale),
+        }
     }
 
     #[test]
@@ -404,78 +410,102 @@ mod tests {
         ));
     }
 
+    /// An ISO 8608 request: the target r.m.s. is the closed-form band
+    /// integral of G_d(n) = G_d(n0) (n/n0)⁻², G_d(n0) n0² (1/n₁ − 1/n₂)
+    /// (to the 1e-6 of the numerical band integral), and a 10 km sample
+    /// has that r.m.s. within 5 % (the scatter of one sample of a spectrum
+    /// whose variance sits in its longest waves: the first bin of 1000 holds
+    /// a sixth of it).
     #[test]
-    fn none_is_zero_and_paths_and_scale_apply() {
-        let z = generate(&IrregularitySpec::default(), 0.0, 10.0, 0.1).unwrap();
-        assert!(z.iter().all(|(_, p)| p.is_zero()));
-        assert_eq!(z.grid().n, 101);
-        let s = spec(
-            "kind = \"iso8608\"\nclass = \"B\"\npaths = [\"running_left\"]\namplitude_scale = 0.5",
-        );
-        let set = generate(&s, 0.0, 50.0, 0.05).unwrap();
-        assert!(!set.profile(TrackPath::RunningLeft).is_zero());
-        assert!(set.profile(TrackPath::RunningRight).is_zero());
-        let full = generate(&spec("kind = \"iso8608\"\nclass = \"B\""), 0.0, 50.0, 0.05).unwrap();
-        let (a, b) = (
-            set.profile(TrackPath::RunningLeft).values_m(),
-            full.profile(TrackPath::RunningLeft).values_m(),
-        );
-        assert!(a.iter().zip(b).all(|(x, y)| *x == 0.5 * y));
-    }
-
-    #[test]
-    fn identical_left_right_and_aar_stabilizing_equals_guide() {
+    fn iso_request_samples_the_closed_form_variance() {
         let set = generate(
-            &spec("kind = \"lee-kim\"\nleft_right = \"identical\""),
+            &iso_b(&TrackPath::ALL, 1.0, LeftRight::Independent),
             0.0,
-            30.0,
+            10_000.0,
             0.05,
         )
         .unwrap();
-        for (l, r) in [
-            (TrackPath::RunningLeft, TrackPath::RunningRight),
-            (TrackPath::GuideLeft, TrackPath::GuideRight),
-        ] {
-            assert_eq!(set.profile(l), set.profile(r));
+        let (n1, n2, n0) = (1.0 / 100.0, 1.0 / 0.5, 0.1);
+        let exact = 64e-6 * n0 * n0 * (1.0 / n1 - 1.0 / n2);
+        let target = set.info.target_rms_m.unwrap();
+        for p in TrackPath::ALL {
+            let t = target[p.index()];
+            assert!((t * t / exact - 1.0).abs() < 1e-6, "{p}: {t}² vs {exact}");
+            let rms = set.profile(p).rms_m();
+            assert!((rms / t - 1.0).abs() < 0.05, "{p}: r.m.s. {rms} vs {t}");
         }
+        assert_eq!(set.info.kind, "iso8608");
+        assert_eq!(set.info.method.as_deref(), Some("trig-series"));
+    }
+
+    /// Paths not asked for are zero; the amplitude scale multiplies every
+    /// value exactly; identical left and right paths are one sample.
+    #[test]
+    fn paths_scale_and_identical_sides_apply_to_a_request() {
+        let half = generate(
+            &iso_b(&[TrackPath::RunningLeft], 0.5, LeftRight::Independent),
+            0.0,
+            50.0,
+            0.05,
+        )
+        .unwrap();
+        let full = generate(
+            &iso_b(&TrackPath::ALL, 1.0, LeftRight::Independent),
+            0.0,
+            50.0,
+            0.05,
+        )
+        .unwrap();
+        assert!(half.profile(TrackPath::RunningRight).is_zero());
+        let (a, b) = (
+            half.profile(TrackPath::RunningLeft).values_m(),
+            full.profile(TrackPath::RunningLeft).values_m(),
+        );
+        assert!(a.iter().zip(b).all(|(x, y)| *x == 0.5 * y));
+        assert_eq!(half.info.target_rms_m.unwrap()[1], 0.0);
+
+        let unit = FrequencyUnit::CyclePerM;
+        let lee_kim = ProfileRequest::LeeKim {
+            running: LeeKim::from_coefficients(super::super::lee_kim::RUNNING, unit),
+            guide: LeeKim::from_coefficients(super::super::lee_kim::GUIDE, unit),
+            stabilizing: LeeKim::from_coefficients(super::super::lee_kim::STABILIZING, unit),
+            left_right: LeftRight::Identical,
+            sampling: sampling(&TrackPath::ALL, 1.0),
+        };
+        let set = generate(&lee_kim, 0.0, 30.0, 0.05).unwrap();
+        assert_eq!(
+            set.profile(TrackPath::GuideLeft),
+            set.profile(TrackPath::GuideRight)
+        );
         assert_ne!(
             set.profile(TrackPath::GuideLeft),
             set.profile(TrackPath::StabilizingLeft)
         );
-        let aar = generate(&spec("kind = \"aar\"\nclass = 6"), 0.0, 30.0, 0.05).unwrap();
-        assert_eq!(
-            aar.profile(TrackPath::GuideLeft),
-            aar.profile(TrackPath::StabilizingLeft)
-        );
-        assert_ne!(
-            aar.profile(TrackPath::RunningLeft),
-            aar.profile(TrackPath::RunningRight)
-        );
     }
 
+    /// AAR class 6: the stabilizing path is the guide path on the same face
+    /// (seed 001 eq 5 describes the beam line as a whole), and a grid too
+    /// coarse for the shortest wave is an error.
     #[test]
-    fn specs_built_in_code_are_validated() {
-        let IrregularitySpec::Aar(mut a) = spec("kind = \"aar\"\nclass = 6") else {
-            panic!("aar")
+    fn aar_request_shares_the_side_faces_and_rejects_a_coarse_grid() {
+        let request = ProfileRequest::Aar {
+            params: AarParams::class(6).unwrap(),
+            sampling: sampling(&TrackPath::ALL, 1.0),
         };
-        a.class = 0;
-        let e = generate(&IrregularitySpec::Aar(a), 0.0, 1.0, 0.1).unwrap_err();
-        assert!(e.is_input_error(), "{e}");
-    }
-
-    #[test]
-    fn too_coarse_grid_is_an_error_and_fine_enough_is_noted() {
-        let s = spec("kind = \"iso8608\"\nclass = \"A\"");
-        let e = generate(&s, 0.0, 10.0, 0.3).unwrap_err();
-        assert!(
-            matches!(e, Error::Irregularity(IrregularityError::TooCoarse { .. })),
-            "{e}"
+        let set = generate(&request, 0.0, 30.0, 0.05).unwrap();
+        assert_eq!(
+            set.profile(TrackPath::GuideRight),
+            set.profile(TrackPath::StabilizingRight)
         );
-        let ok = generate(&s, 0.0, 10.0, 0.1).unwrap();
+        assert!(matches!(
+            generate(&request, 0.0, 30.0, 0.3),
+            Err(Error::Irregularity(IrregularityError::TooCoarse { .. }))
+        ));
         assert!(
-            ok.info.notes.iter().any(|n| n.contains("1/8")),
-            "{:?}",
-            ok.info.notes
+            generate(&ProfileRequest::None, 0.0, 10.0, 0.1)
+                .unwrap()
+                .iter()
+                .all(|(_, p)| p.is_zero())
         );
     }
 }

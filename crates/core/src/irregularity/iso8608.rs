@@ -7,7 +7,28 @@
 //! ratio inverted), so it is not followed.
 
 use super::synthesis::OneSidedPsd;
-use crate::case::irregularity::IsoClass;
+use serde::Deserialize;
+
+/// ISO 8608 road class (geometric mean of the class's G_d(n0)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+pub enum IsoClass {
+    /// G_d(n0) = 16e-6 m³ (very good).
+    A,
+    /// 64e-6 m³ (good).
+    B,
+    /// 256e-6 m³ (average).
+    C,
+    /// 1024e-6 m³ (poor).
+    D,
+    /// 4096e-6 m³ (very poor).
+    E,
+    /// 16384e-6 m³.
+    F,
+    /// 65536e-6 m³.
+    G,
+    /// 262144e-6 m³.
+    H,
+}
 
 /// Reference spatial frequency n0, cycle/m (ISO 8608).
 pub const N0_CYCLE_PER_M: f64 = 0.1;

@@ -12,8 +12,20 @@
 //! spectrum's corner moved from 0.35 cycle/m to 0.35 rad/m).
 
 use super::synthesis::OneSidedPsd;
-use crate::case::irregularity::{FrequencyUnit, LeeKimCoefficientsSpec};
+use serde::Deserialize;
 use std::f64::consts::TAU;
+
+/// Frequency variable of the Lee–Kim formula.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+pub enum FrequencyUnit {
+    /// Ω in cycle/m and S in cm²/(cycle/m) (seed 003, the default).
+    #[default]
+    #[serde(rename = "cycle/m")]
+    CyclePerM,
+    /// Ω in rad/m and S in cm²/(rad/m) (seed 001 calls Ω "angular").
+    #[serde(rename = "rad/m")]
+    RadPerM,
+}
 
 /// Coefficients of one tyre family.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,16 +48,15 @@ pub const GUIDE: (f64, f64, f64) = (0.0006, 0.50, 2.80);
 pub const STABILIZING: (f64, f64, f64) = (0.0006, 0.50, 2.60);
 
 impl LeeKim {
-    /// The family's seed coefficients with any keys given in `spec` applied.
-    pub fn from_spec(
-        defaults: (f64, f64, f64),
-        spec: &LeeKimCoefficientsSpec,
+    /// The spectrum of coefficients (α, β, n) in `unit` (e.g. [`RUNNING`]).
+    pub fn from_coefficients(
+        (alpha_cm2, beta, exponent): (f64, f64, f64),
         unit: FrequencyUnit,
     ) -> LeeKim {
         LeeKim {
-            alpha_cm2: spec.alpha_cm2.unwrap_or(defaults.0),
-            beta: spec.beta.unwrap_or(defaults.1),
-            exponent: spec.exponent.unwrap_or(defaults.2),
+            alpha_cm2,
+            beta,
+            exponent,
             unit,
         }
     }
@@ -75,12 +86,11 @@ mod tests {
     #[test]
     fn variance_matches_closed_form_and_is_unit_invariant() {
         // ∫₀^∞ dΩ/(Ω³+β³) = 2π/(3√3 β²).
-        let spec = LeeKimCoefficientsSpec::default();
-        let c = LeeKim::from_spec(RUNNING, &spec, FrequencyUnit::CyclePerM);
+        let c = LeeKim::from_coefficients(RUNNING, FrequencyUnit::CyclePerM);
         let exact = 1e-4 * 0.0005 * TAU / (3.0 * 3f64.sqrt() * 0.35 * 0.35);
         let num = integrate_psd(&c, 1e-9, 1e4);
         assert!((num / exact - 1.0).abs() < 1e-6, "{num} vs {exact}");
-        let r = LeeKim::from_spec(RUNNING, &spec, FrequencyUnit::RadPerM);
+        let r = LeeKim::from_coefficients(RUNNING, FrequencyUnit::RadPerM);
         let num_r = integrate_psd(&r, 1e-9 / TAU, 1e4 / TAU);
         assert!((num_r / exact - 1.0).abs() < 1e-6, "{num_r} vs {exact}");
     }

@@ -1,6 +1,7 @@
 //! Running-surface irregularity: spectra (ISO 8608, AAR/FRA, Lee–Kim),
 //! random sampling, measured profiles, and the sampled [`Profile`]s the
-//! coupled solver evaluates.
+//! coupled solver evaluates. [`generate`] samples a [`ProfileRequest`] (the
+//! case format builds one from `[irregularity]`).
 //!
 //! # Units
 //!
@@ -21,18 +22,26 @@
 //! # Example
 //!
 //! ```
-//! use monorail_vbi_core::case::Case;
-//! use monorail_vbi_core::irregularity::{TrackPath, generate};
+//! use monorail_vbi_core::irregularity::iso8608::{Iso8608, IsoClass, class_gd_n0_m3};
+//! use monorail_vbi_core::irregularity::{
+//!     LeftRight, ProfileRequest, Sampling, SamplingMethod, TrackPath, generate,
+//! };
 //!
-//! let case = Case::from_toml_str(
-//!     &format!(
-//!         "{}[irregularity]\nkind = \"iso8608\"\nclass = \"A\"\n",
-//!         monorail_vbi_core::case::bridge::MINIMAL_BRIDGE_TOML
-//!     ),
-//!     "example.toml",
-//!     ".",
-//! )?;
-//! let set = generate(&case.spec().irregularity, -10.0, 32.0, 0.05)?;
+//! // ISO 8608 class A on every path, waves of 0.5–100 m.
+//! let request = ProfileRequest::Iso8608 {
+//!     spectrum: Iso8608 { gd_n0_m3: class_gd_n0_m3(IsoClass::A), waviness: 2.0 },
+//!     left_right: LeftRight::Independent,
+//!     sampling: Sampling {
+//!         seed: 1,
+//!         amplitude_scale: 1.0,
+//!         wavelength_min_m: 0.5,
+//!         wavelength_max_m: 100.0,
+//!         method: SamplingMethod::TrigSeries,
+//!         n_frequencies: 1000,
+//!         paths: TrackPath::ALL.to_vec(),
+//!     },
+//! };
+//! let set = generate(&request, -10.0, 32.0, 0.05)?;
 //! let r = set.value(TrackPath::RunningLeft, 11.0); // m, +z
 //! let s = set.slope(TrackPath::RunningLeft, 11.0); // dr/dx
 //! assert!(r.abs() < 0.05 && s.is_finite());
@@ -46,14 +55,16 @@ pub mod lee_kim;
 pub mod measured;
 mod path;
 pub mod profile;
+mod request;
 pub mod synthesis;
 
 pub use generate::{MAX_NODES, PREVIEW_MARGIN_M, default_dx_m, generate, preview_range_m};
 pub use path::TrackPath;
 pub use profile::{GenerationInfo, Grid, Profile, ProfileSet};
+pub use request::{LeftRight, MeasuredRequest, ProfileRequest, Sampling, SamplingMethod};
 
-/// Errors while generating irregularity profiles (bad input files are
-/// [`crate::case::CaseError`]s instead).
+/// Errors while generating irregularity profiles (a measured file that
+/// cannot be read is an input error instead).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum IrregularityError {
@@ -78,7 +89,7 @@ pub enum IrregularityError {
     TooCoarse {
         /// Requested spacing, m.
         dx_m: f64,
-        /// `wavelength_min_m` of the spec, m.
+        /// The shortest wavelength asked for, m.
         wavelength_min_m: f64,
     },
     /// The grid has too many nodes.

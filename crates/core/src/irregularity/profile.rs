@@ -237,7 +237,7 @@ pub struct ProfileSet {
 /// A record of how a [`ProfileSet`] was generated.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct GenerationInfo {
-    /// The `kind` of the irregularity spec.
+    /// The model ([`ProfileRequest::kind`](super::ProfileRequest::kind)).
     pub kind: String,
     /// Sampling method name, for random spectra.
     pub method: Option<String>,

@@ -379,7 +379,7 @@ pub fn dense_modes(k: &SparseMatrix, m: &SparseMatrix) -> Result<EigenPairs, Mod
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::case::bridge::MassMatrix;
+    use crate::fe::MassMatrix;
     use crate::fe::{BeamProperties, Group, ModelBuilder, SectionProperties, Vec3};
 
     /// Simply supported beam in 3D (fork supports), `n` elements.

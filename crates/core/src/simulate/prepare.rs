@@ -7,12 +7,12 @@ use super::vehicles::{BeamSection, check_fit};
 use super::window::{self, SpeedLaw, Window, WindowError};
 use crate::Error;
 use crate::case::solver::Fidelity;
-use crate::case::{Case, CaseError};
+use crate::case::{Case, CaseError, build};
 use crate::coupling::TrackModes;
 use crate::coupling::track::SpanNodes;
 use crate::fe::{BridgeModel, FeError};
 use crate::irregularity::{self, ProfileSet};
-use crate::modal::{self, ModalBasis};
+use crate::modal::ModalBasis;
 use crate::vehicle::Train;
 
 /// The prepared case.
@@ -67,8 +67,8 @@ impl Prepared {
         let spec = case.spec();
         let v = case.validator();
         let mut warnings = Vec::new();
-        let bridge = BridgeModel::build(spec, &v)?;
-        let modal = modal::analyse_case(&bridge, spec, &v)?;
+        let bridge = build::bridge_model(spec, &v)?;
+        let modal = build::modal_basis(&bridge, spec, &v)?;
         warnings.extend(modal.warnings.iter().cloned());
         let beams: Vec<Vec<SpanNodes>> = bridge
             .track_beams
@@ -93,7 +93,7 @@ impl Prepared {
             path: "train".into(),
             message: "a run needs a [train] table (cars, speed_kmh, vehicle_file)".into(),
         })?;
-        let train = Train::from_specs(train_spec, spec.vehicle.as_ref(), case.label())?;
+        let train = build::train(train_spec, spec.vehicle.as_ref(), case.label())?;
         let beam = train_spec.track_beam;
         let geom = bridge.track_beams.get(beam).ok_or_else(|| {
             v.error(
@@ -188,8 +188,9 @@ impl Prepared {
             .fold(f64::NEG_INFINITY, f64::max)
             + front
             + 1.0;
-        let dx = irregularity::default_dx_m(&spec.irregularity);
-        let profiles = irregularity::generate(&spec.irregularity, x_lo, x_hi, dx)?;
+        let request = spec.irregularity.request();
+        let dx = irregularity::default_dx_m(&request);
+        let profiles = irregularity::generate(&request, x_lo, x_hi, dx)?;
         warnings.extend(profiles.info.notes.iter().cloned());
 
         Ok(Prepared {

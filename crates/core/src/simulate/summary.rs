@@ -6,7 +6,7 @@ use super::prepare::Prepared;
 use super::record::PointRole;
 use super::run::RunResult;
 use crate::case::vehicle::TyreKind;
-use crate::indices::limits::{IndexKind, IndexValue, Limits};
+use crate::indices::limits::{IndexKind, IndexValue};
 use crate::indices::{self, Direction, Weighting};
 use serde::Serialize;
 
@@ -187,7 +187,7 @@ fn p2p(x: &[f64]) -> f64 {
 /// Builds the summary of a run.
 pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
     let spec = p.case.spec();
-    let limits = Limits::from_spec(&spec.limits);
+    let limits = spec.limits.limits();
     let fs = 1.0 / r.sample_dt_s;
     let cutoff = indices::filter::bridge_acceleration_cutoff_hz(
         p.modal.frequencies_hz.first().copied(),

@@ -1,7 +1,54 @@
 //! Rigid bodies and the small-rotation kinematics of their points.
 
-use super::DofName;
 use nalgebra::{DMatrix, Matrix3xX};
+use serde::Deserialize;
+
+/// The name of one rigid-body degree of freedom.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DofName {
+    /// Longitudinal translation.
+    X,
+    /// Lateral translation (left positive).
+    Y,
+    /// Vertical translation (up positive).
+    Z,
+    /// Rotation about x.
+    Roll,
+    /// Rotation about y.
+    Pitch,
+    /// Rotation about z.
+    Yaw,
+}
+
+impl DofName {
+    /// All six, in the order DOFs are numbered within a body.
+    pub const ALL: [DofName; 6] = [
+        DofName::X,
+        DofName::Y,
+        DofName::Z,
+        DofName::Roll,
+        DofName::Pitch,
+        DofName::Yaw,
+    ];
+
+    /// The name as written in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            DofName::X => "x",
+            DofName::Y => "y",
+            DofName::Z => "z",
+            DofName::Roll => "roll",
+            DofName::Pitch => "pitch",
+            DofName::Yaw => "yaw",
+        }
+    }
+
+    /// Index 0..6 in [`DofName::ALL`].
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
 
 /// A rigid body (car body or bogie frame) with its selected DOFs.
 #[derive(Debug, Clone, PartialEq)]

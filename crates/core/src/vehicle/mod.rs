@@ -1,6 +1,6 @@
 //! Rigid multibody straddle-monorail vehicles assembled from parts (bodies,
-//! suspension elements, tyres), trains, static equilibrium, natural modes
-//! and runs on a rigid track.
+//! suspension elements, tyres: a [`VehicleInput`]), trains, static
+//! equilibrium, natural modes and runs on a rigid track.
 //!
 //! # Model
 //!
@@ -21,25 +21,42 @@
 //! variant with longitudinal DOFs of seed 000 §3.
 //!
 //! ```
-//! use monorail_vbi_core::case::vehicle::VehicleSpec;
-//! use monorail_vbi_core::vehicle::{PassengerLoad, VehicleModel};
+//! use monorail_vbi_core::irregularity::TrackPath;
+//! use monorail_vbi_core::vehicle::{
+//!     BodyInput, DofName, PassengerLoad, Passengers, TyreInput, TyreKind, VehicleInput,
+//!     VehicleModel,
+//! };
 //!
-//! let spec = VehicleSpec::from_toml_str(r#"
-//!     name = "one mass on two tyres"
-//!     length_m = 10.0
-//!     [bodies.body]
-//!     mass_kg = 1000.0
-//!     inertia_kg_m2 = { roll = 100.0, pitch = 100.0, yaw = 100.0 }
-//!     cg_m = [0.0, 0.0, 0.5]
-//!     dofs = ["z"]
-//!     [[tyres]]
-//!     kind = "running"
-//!     body = "body"
-//!     contact_m = [0.0, 0.2, 0.0]
-//!     mirror_y = true
-//!     stiffness_n_per_m = 5.0e5
-//! "#, "doc.toml").unwrap();
-//! let car = VehicleModel::new(&spec, PassengerLoad::Empty).unwrap();
+//! let tyre = |name: &str, y: f64, path| TyreInput {
+//!     name: name.into(),
+//!     kind: TyreKind::Running,
+//!     body: "body".into(),
+//!     contact_m: [0.0, y, 0.0],
+//!     normal: [0.0, 0.0, 1.0],
+//!     path,
+//!     stiffness_n_per_m: 5.0e5,
+//!     damping_n_s_per_m: 0.0,
+//!     preload_n: 0.0,
+//! };
+//! let input = VehicleInput {
+//!     name: "one mass on two tyres".into(),
+//!     length_m: 10.0,
+//!     car_body: "body".into(),
+//!     passengers: Passengers { standard_kg: 0.0, overload_kg: 0.0 },
+//!     bodies: vec![BodyInput {
+//!         name: "body".into(),
+//!         mass_kg: 1000.0,
+//!         inertia_kg_m2: [100.0; 3],
+//!         cg_m: [0.0, 0.0, 0.5],
+//!         dofs: vec![DofName::Z],
+//!     }],
+//!     connections: vec![],
+//!     tyres: vec![
+//!         tyre("run_left", 0.2, TrackPath::RunningLeft),
+//!         tyre("run_right", -0.2, TrackPath::RunningRight),
+//!     ],
+//! };
+//! let car = VehicleModel::new(&input, PassengerLoad::Empty).unwrap();
 //! let eq = car.static_equilibrium().unwrap();
 //! // The weight sinks the body by m g / (2 k).
 //! assert!((eq.x[0] + 1000.0 * 9.81 / 1.0e6).abs() < 1e-12);
@@ -51,19 +68,22 @@ mod body;
 mod equilibrium;
 mod model;
 mod modes;
+mod parts;
 pub mod rigid_track;
 mod suspension;
 mod train;
 mod tyre;
 
-pub use crate::case::vehicle::{DofName, TyreKind};
-pub use body::RigidBody;
+pub use body::{DofName, RigidBody};
 pub use equilibrium::StaticEquilibrium;
 pub use model::{DofLabel, PassengerLoad, VehicleModel};
 pub use modes::NaturalMode;
+pub use parts::{
+    BodyInput, ConnectionForm, ConnectionInput, ConnectionKind, Passengers, TyreInput, VehicleInput,
+};
 pub use suspension::SuspensionElement;
 pub use train::{Train, TrainCar};
-pub use tyre::Tyre;
+pub use tyre::{Tyre, TyreKind};
 
 /// Acceleration of gravity used for vehicle weights, m/s² (the value the
 /// seeds use).

@@ -1,8 +1,8 @@
 //! One car assembled from its parts.
 
+use super::parts::{Passengers, VehicleInput};
 use super::suspension::{add_rank_one, elements_of};
 use super::{DofName, GRAVITY_M_PER_S2, RigidBody, SuspensionElement, Tyre, VehicleError};
-use crate::case::vehicle::{PassengerLoadSpec, TrainSpec, VehicleSpec};
 use nalgebra::{DMatrix, DVector, Matrix3xX, Vector3};
 use std::fmt;
 
@@ -26,33 +26,21 @@ impl fmt::Display for DofLabel {
 pub enum PassengerLoad {
     /// No passengers.
     Empty,
-    /// The vehicle's `passengers.standard_kg` (seed 003: 7550 kg).
+    /// The vehicle's standard passenger mass (seed 003: 7550 kg).
     Standard,
-    /// The vehicle's `passengers.overload_kg` (seed 003: 10550 kg).
+    /// The vehicle's overload passenger mass (seed 003: 10550 kg).
     Overload,
     /// A given added mass, kg.
     Custom(f64),
 }
 
 impl PassengerLoad {
-    /// The load case of a train spec.
-    pub fn from_train(train: &TrainSpec) -> PassengerLoad {
-        match train.passenger_load {
-            PassengerLoadSpec::Empty => PassengerLoad::Empty,
-            PassengerLoadSpec::Standard => PassengerLoad::Standard,
-            PassengerLoadSpec::Overload => PassengerLoad::Overload,
-            PassengerLoadSpec::Custom => {
-                PassengerLoad::Custom(train.passenger_mass_kg.unwrap_or(0.0))
-            }
-        }
-    }
-
-    /// The added mass for `spec`, kg.
-    pub fn mass_kg(self, spec: &VehicleSpec) -> f64 {
+    /// The added mass for a vehicle with `passengers`, kg.
+    pub fn mass_kg(self, passengers: &Passengers) -> f64 {
         match self {
             PassengerLoad::Empty => 0.0,
-            PassengerLoad::Standard => spec.passengers.standard_kg,
-            PassengerLoad::Overload => spec.passengers.overload_kg,
+            PassengerLoad::Standard => passengers.standard_kg,
+            PassengerLoad::Overload => passengers.overload_kg,
             PassengerLoad::Custom(m) => m,
         }
     }
@@ -91,37 +79,38 @@ pub struct VehicleModel {
 }
 
 impl VehicleModel {
-    /// Assembles a car from a validated spec with a passenger load.
+    /// Assembles a car from its parts with a passenger load. Parts that do
+    /// not fit together (a name that is not a body, a vehicle without DOFs)
+    /// are errors that name them.
     ///
     /// The passenger mass is added to the car body with its centre of
     /// gravity unchanged and its moments of inertia scaled by
     /// (m + Δm)/m, i.e. the passengers are assumed distributed like the
     /// body's own mass (same radii of gyration).
-    pub fn new(spec: &VehicleSpec, load: PassengerLoad) -> Result<VehicleModel, VehicleError> {
-        let added = load.mass_kg(spec);
+    pub fn new(input: &VehicleInput, load: PassengerLoad) -> Result<VehicleModel, VehicleError> {
+        let added = load.mass_kg(&input.passengers);
         if !(added.is_finite() && added >= 0.0) {
             return Err(VehicleError::Assemble(format!(
                 "the passenger mass must be a finite mass of at least 0 kg, not {added}"
             )));
         }
-        let mut bodies = Vec::with_capacity(spec.bodies.len());
+        let mut bodies = Vec::with_capacity(input.bodies.len());
         let mut dofs = Vec::new();
         let mut car_body = None;
-        for (name, b) in &spec.bodies {
+        for b in &input.bodies {
+            let name = &b.name;
+            if bodies.iter().any(|o: &RigidBody| o.name == *name) {
+                return Err(VehicleError::Assemble(format!(
+                    "two bodies are called \"{name}\""
+                )));
+            }
             let mut active: Vec<DofName> = DofName::ALL
                 .into_iter()
                 .filter(|d| b.dofs.contains(d))
                 .collect();
             active.dedup();
-            let (mut mass, mut inertia) = (
-                b.mass_kg,
-                [
-                    b.inertia_kg_m2.roll,
-                    b.inertia_kg_m2.pitch,
-                    b.inertia_kg_m2.yaw,
-                ],
-            );
-            if *name == spec.car_body {
+            let (mut mass, mut inertia) = (b.mass_kg, b.inertia_kg_m2);
+            if *name == input.car_body {
                 car_body = Some(bodies.len());
                 let scale = (mass + added) / mass;
                 mass += added;
@@ -143,7 +132,7 @@ impl VehicleModel {
             });
         }
         let car_body = car_body.ok_or_else(|| {
-            VehicleError::Assemble(format!("the car body \"{}\" is not a body", spec.car_body))
+            VehicleError::Assemble(format!("the car body \"{}\" is not a body", input.car_body))
         })?;
         let n = dofs.len();
         if n == 0 {
@@ -167,10 +156,10 @@ impl VehicleModel {
         let total_mass_kg = bodies.iter().map(|b| b.mass_kg).sum();
 
         let mut suspension = Vec::new();
-        for c in spec.expanded_connections() {
+        for c in &input.connections {
             let a = index(&c.bodies[0])?;
             let b = index(&c.bodies[1])?;
-            suspension.extend(elements_of(&c, &bodies, a, b, n));
+            suspension.extend(elements_of(c, &bodies, a, b, n));
         }
         let mut stiffness = DMatrix::zeros(n, n);
         let mut damping = DMatrix::zeros(n, n);
@@ -179,17 +168,14 @@ impl VehicleModel {
             add_rank_one(&mut damping, &e.b, e.damping_n_s_per_m);
         }
 
-        let expanded = spec
-            .expanded_tyres()
-            .map_err(|e| VehicleError::Assemble(e.message()))?;
-        let mut tyres = Vec::with_capacity(expanded.len());
-        for t in expanded {
+        let mut tyres = Vec::with_capacity(input.tyres.len());
+        for t in &input.tyres {
             let body = index(&t.body)?;
             let j = bodies[body].point_jacobian(t.contact_m, n);
             let g = j.transpose() * Vector3::new(t.normal[0], t.normal[1], t.normal[2]);
             tyres.push(Tyre {
                 path_sign: t.path_sign(),
-                name: t.name,
+                name: t.name.clone(),
                 kind: t.kind,
                 path: t.path,
                 body,
@@ -202,8 +188,8 @@ impl VehicleModel {
             });
         }
         Ok(VehicleModel {
-            name: spec.name.clone(),
-            length_m: spec.length_m,
+            name: input.name.clone(),
+            length_m: input.length_m,
             car_body,
             passenger_mass_kg: added,
             bodies,
@@ -268,5 +254,121 @@ impl VehicleModel {
             f.axpy(t.preload_n, &t.g, 1.0);
         }
         f
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::irregularity::TrackPath;
+    use crate::vehicle::{
+        BodyInput, ConnectionForm, ConnectionInput, ConnectionKind, Passengers, TyreInput, TyreKind,
+    };
+
+    /// A body on an air spring on a bogie on two running tyres, vertical
+    /// DOFs only, built from its parts (no vehicle file).
+    fn two_mass(m1: f64, m2: f64, k1: f64, k2: f64) -> VehicleInput {
+        let body = |name: &str, mass_kg: f64, z: f64| BodyInput {
+            name: name.into(),
+            mass_kg,
+            inertia_kg_m2: [1.0e3; 3],
+            cg_m: [0.0, 0.0, z],
+            dofs: vec![DofName::Z],
+        };
+        let tyre = |name: &str, y: f64, path| TyreInput {
+            name: name.into(),
+            kind: TyreKind::Running,
+            body: "bogie".into(),
+            contact_m: [0.0, y, 0.0],
+            normal: [0.0, 0.0, 1.0],
+            path,
+            stiffness_n_per_m: k2 / 2.0,
+            damping_n_s_per_m: 0.0,
+            preload_n: 0.0,
+        };
+        VehicleInput {
+            name: "two masses".into(),
+            length_m: 10.0,
+            car_body: "body".into(),
+            passengers: Passengers {
+                standard_kg: 500.0,
+                overload_kg: 900.0,
+            },
+            bodies: vec![body("body", m1, 1.5), body("bogie", m2, 0.5)],
+            connections: vec![ConnectionInput {
+                name: "air_spring".into(),
+                kind: ConnectionKind::AirSpring,
+                bodies: ["body".into(), "bogie".into()],
+                form: ConnectionForm::Bushing {
+                    point_m: [0.0, 0.0, 1.0],
+                    stiffness: [0.0, 0.0, k1],
+                    damping: [0.0; 3],
+                },
+            }],
+            tyres: vec![
+                tyre("run_left", 0.2, TrackPath::RunningLeft),
+                tyre("run_right", -0.2, TrackPath::RunningRight),
+            ],
+        }
+    }
+
+    /// Closed forms of the two-mass oscillator: ω² are the roots of
+    /// m₁m₂λ² − (m₁(k₁+k₂) + m₂k₁)λ + k₁k₂ = 0; under gravity the bogie
+    /// sinks (m₁+m₂)g/k₂ and the body a further m₁g/k₁.
+    #[test]
+    fn two_mass_vehicle_from_parts_matches_the_closed_forms() {
+        let (m1, m2, k1, k2) = (1.2e4, 2.5e3, 4.0e5, 2.0e6);
+        let car = VehicleModel::new(&two_mass(m1, m2, k1, k2), PassengerLoad::Empty).unwrap();
+        assert_eq!(car.n_dofs(), 2);
+        assert_eq!(car.dofs[0].to_string(), "body.z");
+        let (a, b, c) = (m1 * m2, -(m1 * (k1 + k2) + m2 * k1), k1 * k2);
+        let disc = (b * b - 4.0 * a * c).sqrt();
+        let exact = [(-b - disc) / (2.0 * a), (-b + disc) / (2.0 * a)]
+            .map(|l: f64| l.sqrt() / std::f64::consts::TAU);
+        let modes = car.natural_modes().unwrap();
+        for (m, f) in modes.iter().zip(exact) {
+            assert!(
+                (m.frequency_hz / f - 1.0).abs() < 1e-10,
+                "{} vs {f}",
+                m.frequency_hz
+            );
+            assert!(m.damping_ratio.abs() < 1e-12, "{}", m.damping_ratio);
+        }
+        let eq = car.static_equilibrium().unwrap();
+        let g = GRAVITY_M_PER_S2;
+        let bogie = -(m1 + m2) * g / k2;
+        let body = bogie - m1 * g / k1;
+        assert!((eq.x[1] / bogie - 1.0).abs() < 1e-12, "{}", eq.x[1]);
+        assert!((eq.x[0] / body - 1.0).abs() < 1e-12, "{}", eq.x[0]);
+        let load: f64 = eq.tyre_forces_n.iter().sum();
+        assert!((load / ((m1 + m2) * g) - 1.0).abs() < 1e-12);
+    }
+
+    /// Passengers are added to the car body with the same radii of
+    /// gyration; parts that do not fit together are errors naming them.
+    #[test]
+    fn passengers_scale_the_car_body_and_bad_parts_are_named() {
+        let input = two_mass(1.0e4, 2.0e3, 4.0e5, 2.0e6);
+        let car = VehicleModel::new(&input, PassengerLoad::Overload).unwrap();
+        let body = &car.bodies[car.car_body];
+        assert_eq!(body.mass_kg, 1.09e4);
+        assert!((body.inertia_kg_m2[1] - 1.0e3 * 1.09).abs() < 1e-9);
+        assert_eq!(car.total_mass_kg, 1.29e4);
+
+        let mut bad = input.clone();
+        bad.tyres[0].body = "bogey".into();
+        assert!(matches!(
+            VehicleModel::new(&bad, PassengerLoad::Empty),
+            Err(VehicleError::Assemble(m)) if m.contains("\"bogey\"")
+        ));
+        let mut twice = input.clone();
+        twice.bodies[1].name = "body".into();
+        assert!(VehicleModel::new(&twice, PassengerLoad::Empty).is_err());
+        let mut negative = input;
+        negative.car_body = "bogie".into();
+        assert!(
+            VehicleModel::new(&negative, PassengerLoad::Custom(-1.0)).is_err(),
+            "a negative passenger mass"
+        );
     }
 }

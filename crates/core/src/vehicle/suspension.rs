@@ -1,7 +1,7 @@
 //! Suspension elements: scalar springs and dampers between two body points.
 
 use super::RigidBody;
-use crate::case::vehicle::{ExpandedConnection, ExpandedForm};
+use super::parts::{ConnectionForm, ConnectionInput};
 use nalgebra::{DMatrix, DVector, Matrix3xX};
 
 /// One scalar spring–damper between a point of body A and a point of body B
@@ -58,7 +58,7 @@ fn relative_direction(
 
 /// Expands one connection into scalar elements (zero coefficients skipped).
 pub(crate) fn elements_of(
-    c: &ExpandedConnection,
+    c: &ConnectionInput,
     bodies: &[RigidBody],
     a: usize,
     b: usize,
@@ -66,7 +66,7 @@ pub(crate) fn elements_of(
 ) -> Vec<SuspensionElement> {
     let mut out = Vec::new();
     match c.form {
-        ExpandedForm::Bushing {
+        ConnectionForm::Bushing {
             point_m,
             stiffness,
             damping,
@@ -79,7 +79,7 @@ pub(crate) fn elements_of(
                 e[axis] = 1.0;
                 out.push(SuspensionElement {
                     name: format!("{}.{name}", c.name),
-                    kind: c.kind,
+                    kind: c.kind.name(),
                     body_a: a,
                     body_b: b,
                     b: relative_direction(&bodies[a], point_m, &bodies[b], point_m, e, n),
@@ -88,7 +88,7 @@ pub(crate) fn elements_of(
                 });
             }
         }
-        ExpandedForm::Axial {
+        ConnectionForm::Axial {
             point_a_m,
             point_b_m,
             stiffness,
@@ -103,7 +103,7 @@ pub(crate) fn elements_of(
             let e = [d[0] / len, d[1] / len, d[2] / len];
             out.push(SuspensionElement {
                 name: c.name.clone(),
-                kind: c.kind,
+                kind: c.kind.name(),
                 body_a: a,
                 body_b: b,
                 b: relative_direction(&bodies[a], point_a_m, &bodies[b], point_b_m, e, n),

@@ -1,8 +1,31 @@
 //! Tyres: contacts between a body and a surface of the track beam.
 
-use super::TyreKind;
 use crate::irregularity::TrackPath;
 use nalgebra::DVector;
+use serde::Deserialize;
+
+/// Which surface of the track beam a tyre runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TyreKind {
+    /// Running (walking, traveling) tyre on the top surface: vertical.
+    Running,
+    /// Guide (steering) tyre on an upper side face: lateral.
+    Guide,
+    /// Stabilizing tyre on a lower side face: lateral.
+    Stabilizing,
+}
+
+impl TyreKind {
+    /// The name as written in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            TyreKind::Running => "running",
+            TyreKind::Guide => "guide",
+            TyreKind::Stabilizing => "stabilizing",
+        }
+    }
+}
 
 /// One tyre of a car, as the coupled solver sees it.
 ///

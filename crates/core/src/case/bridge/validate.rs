@@ -1,0 +1,233 @@
+//! Checks of `[bridge]` that serde cannot express: ranges, list lengths,
+//! references, a rough node count before meshing.
+
+use crate::case::{CaseError, CaseSpec, Validator, sections};
+use crate::fe::{Continuity, MAX_NODES, Restraint, SupportKind};
+
+fn validate_restraint(
+    v: &Validator<'_>,
+    path: &str,
+    r: Restraint,
+    unit: &str,
+) -> Result<(), CaseError> {
+    match r {
+        Restraint::Spring(k) => v.positive(
+            path,
+            k,
+            &format!("a stiffness in {unit} (or \"rigid\" or \"free\")"),
+        ),
+        _ => Ok(()),
+    }
+}
+
+/// Checks `[bridge]` (its section references against `[sections]`).
+pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
+    let b = &spec.bridge;
+    let len = "a length in metres";
+    v.check(
+        !b.spans_m.is_empty(),
+        "bridge.spans_m",
+        "[]",
+        "must list at least one span length in metres",
+    )?;
+    for (i, l) in b.spans_m.iter().enumerate() {
+        v.positive(&format!("bridge.spans_m[{i}]"), *l, len)?;
+    }
+    sections::check_ref(spec, v, "bridge.track_beam_section", &b.track_beam_section)?;
+    v.check(
+        b.track_beams == 1 || b.track_beams == 2,
+        "bridge.track_beams",
+        b.track_beams,
+        "must be 1 or 2",
+    )?;
+    match (b.track_beams, b.beam_spacing_m) {
+        (2, None) => {
+            return Err(v.error(
+                "bridge.beam_spacing_m",
+                "(missing)",
+                "is required with track_beams = 2 (centre distance in metres)",
+            ));
+        }
+        (_, Some(s)) => v.positive("bridge.beam_spacing_m", s, len)?,
+        _ => {}
+    }
+    v.positive("bridge.element_length_m", b.element_length_m, len)?;
+    v.opt_positive(
+        "bridge.running_surface_height_m",
+        b.running_surface_height_m,
+        len,
+    )?;
+    v.opt_positive("bridge.half_width_m", b.half_width_m, len)?;
+    if let (Some(s), Some(hw)) = (b.beam_spacing_m, b.half_width_m) {
+        v.check(
+            s > 2.0 * hw,
+            "bridge.beam_spacing_m",
+            s,
+            format!("must exceed the track-beam width {} m", 2.0 * hw),
+        )?;
+    }
+    let n_supports = b.spans_m.len() + 1;
+    if let Some(s) = &b.supports {
+        v.check(
+            s.len() == n_supports,
+            "bridge.supports",
+            format!("a list of {}", s.len()),
+            format!(
+                "must list one support kind per span end ({n_supports} for {} spans)",
+                b.spans_m.len()
+            ),
+        )?;
+    }
+    let kinds = b.support_kinds();
+    let n_piers = kinds.iter().filter(|k| **k == SupportKind::Pier).count();
+    match &b.piers {
+        Some(p) => {
+            v.check(
+                p.heights_m.len() == 1 || p.heights_m.len() == n_piers,
+                "bridge.piers.heights_m",
+                format!("a list of {}", p.heights_m.len()),
+                format!("must give one height for all piers or one per pier support ({n_piers})"),
+            )?;
+            for (i, h) in p.heights_m.iter().enumerate() {
+                v.positive(&format!("bridge.piers.heights_m[{i}]"), *h, len)?;
+            }
+            sections::check_ref(spec, v, "bridge.piers.section", &p.section)?;
+            v.non_negative("bridge.piers.cap_height_m", p.cap_height_m, len)?;
+            v.non_negative("bridge.piers.cap_mass_kg", p.cap_mass_kg, "a mass in kg")?;
+            for (i, j) in p.cap_inertia_kg_m2.iter().enumerate() {
+                v.non_negative(
+                    &format!("bridge.piers.cap_inertia_kg_m2[{i}]"),
+                    *j,
+                    "a mass moment of inertia in kg·m²",
+                )?;
+            }
+        }
+        None => v.check(
+            n_piers == 0,
+            "bridge.supports",
+            "\"pier\"",
+            "a pier support needs a [bridge.piers] table",
+        )?,
+    }
+    let bb = &b.bearings;
+    for (r, key) in bb
+        .components(true)
+        .into_iter()
+        .chain([bb.components(false)[0]])
+    {
+        let unit = if key.contains("_n_m_per_rad") {
+            "N·m/rad"
+        } else {
+            "N/m"
+        };
+        validate_restraint(v, &format!("bridge.bearings.{key}"), r, unit)?;
+    }
+    if let Some(o) = bb.offset_below_axis_m {
+        v.non_negative("bridge.bearings.offset_below_axis_m", o, len)?;
+    }
+    if b.continuity == Continuity::Continuous {
+        v.check(
+            bb.fixed_support < n_supports,
+            "bridge.bearings.fixed_support",
+            bb.fixed_support,
+            format!("must be a support index from 0 to {}", n_supports - 1),
+        )?;
+    }
+    for (i, c) in b.cross_beams.iter().enumerate() {
+        let p = format!("bridge.cross_beams[{i}]");
+        v.check(
+            b.track_beams == 2,
+            &p,
+            "a cross-beam",
+            "cross-beams need track_beams = 2",
+        )?;
+        sections::check_ref(spec, v, &format!("{p}.section"), &c.section)?;
+        span_fractions(v, &format!("{p}.span_fractions"), &c.span_fractions)?;
+        v.finite(&format!("{p}.z_offset_m"), c.z_offset_m)?;
+        span_list(
+            v,
+            &format!("{p}.spans"),
+            c.spans.as_deref(),
+            b.spans_m.len(),
+        )?;
+    }
+    for (i, d) in b.diaphragms.iter().enumerate() {
+        let p = format!("bridge.diaphragms[{i}]");
+        span_fractions(v, &format!("{p}.span_fractions"), &d.span_fractions)?;
+        v.positive(&format!("{p}.mass_kg"), d.mass_kg, "a mass in kg")?;
+        for (j, x) in d.inertia_kg_m2.iter().enumerate() {
+            v.non_negative(
+                &format!("{p}.inertia_kg_m2[{j}]"),
+                *x,
+                "a mass moment of inertia in kg·m²",
+            )?;
+        }
+        span_list(
+            v,
+            &format!("{p}.spans"),
+            d.spans.as_deref(),
+            b.spans_m.len(),
+        )?;
+    }
+    if let Some(br) = &b.bracing {
+        v.check(
+            b.track_beams == 2,
+            "bridge.bracing",
+            "a bracing",
+            "plan bracing needs track_beams = 2",
+        )?;
+        sections::check_ref(spec, v, "bridge.bracing.section", &br.section)?;
+        v.check(
+            br.panels_per_span >= 1 && br.panels_per_span <= 1000,
+            "bridge.bracing.panels_per_span",
+            br.panels_per_span,
+            "must be a number of panels from 1 to 1000",
+        )?;
+        v.finite("bridge.bracing.z_offset_m", br.z_offset_m)?;
+    }
+    // Rough node count before meshing (the mesh itself re-checks).
+    let total: f64 = b.spans_m.iter().sum::<f64>() * b.track_beams as f64 / b.element_length_m;
+    v.check(
+        total < MAX_NODES as f64,
+        "bridge.element_length_m",
+        b.element_length_m,
+        format!("is too small: the mesh would exceed {MAX_NODES} nodes"),
+    )?;
+    Ok(())
+}
+
+fn span_fractions(v: &Validator<'_>, path: &str, list: &[f64]) -> Result<(), CaseError> {
+    v.check(
+        !list.is_empty(),
+        path,
+        "[]",
+        "must list at least one position (fraction of the span, 0 to 1)",
+    )?;
+    for (j, f) in list.iter().enumerate() {
+        v.in_range(
+            &format!("{path}[{j}]"),
+            *f,
+            0.0,
+            1.0,
+            "a fraction of the span length",
+        )?;
+    }
+    Ok(())
+}
+
+fn span_list(
+    v: &Validator<'_>,
+    path: &str,
+    spans: Option<&[usize]>,
+    n_spans: usize,
+) -> Result<(), CaseError> {
+    for (j, s) in spans.unwrap_or(&[]).iter().enumerate() {
+        v.check(
+            *s < n_spans,
+            &format!("{path}[{j}]"),
+            s,
+            format!("must be a span index from 0 to {}", n_spans - 1),
+        )?;
+    }
+    Ok(())
+}
