@@ -3,9 +3,11 @@
 //! The engine behind `monorail-vbi`: a straddle-type monorail train crossing
 //! elevated track beams (vehicle–bridge interaction).
 //!
-//! The module tree follows the model, and dependencies point one way:
-//! [`case`] → [`fe`] → [`modal`] → ([`vehicle`], [`irregularity`]) →
-//! [`coupling`] → [`integrate`] → [`indices`]; [`simulate`], [`io`] and
+//! The module tree follows the model. The physics modules ([`fe`],
+//! [`modal`], [`vehicle`], [`irregularity`], [`coupling`], [`integrate`],
+//! [`indices`]) take plain, resolved inputs and know nothing of the input
+//! format; [`case`] reads the format, validates it once and builds their
+//! inputs (it depends on them, never the reverse); [`simulate`], [`io`] and
 //! [`sweep`] sit on top.
 //!
 //! Everything is SI inside (m, kg, s, N, rad, Pa); input keys carry their unit
