@@ -87,23 +87,5 @@ pub(crate) fn check_ref(
     path: &str,
     name: &str,
 ) -> Result<(), CaseError> {
-    v.check(
-        spec.materials.contains_key(name),
-        path,
-        format!("\"{name}\""),
-        format!(
-            "must name a material defined under [materials]; defined: {}",
-            list_or_none(spec.materials.keys())
-        ),
-    )
-}
-
-/// `a, b, c` or `none`.
-pub(crate) fn list_or_none<'a>(names: impl Iterator<Item = &'a String>) -> String {
-    let v: Vec<&str> = names.map(String::as_str).collect();
-    if v.is_empty() {
-        "none".to_string()
-    } else {
-        v.join(", ")
-    }
+    v.defined(path, name, &spec.materials, "material", "materials")
 }

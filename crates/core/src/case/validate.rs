@@ -1,6 +1,7 @@
 //! Range checks with errors that name file, key, value and what is allowed.
 
 use super::CaseError;
+use std::collections::BTreeMap;
 use std::fmt::Display;
 
 /// Context for semantic validation of a deserialized spec: knows the file
@@ -35,6 +36,30 @@ impl<'a> Validator<'a> {
         } else {
             Err(self.error(path, value, allowed))
         }
+    }
+
+    /// `name` (at `path`) must be a key of `entries`, the `[table]` of
+    /// `what`s; the error lists those defined.
+    pub fn defined<T>(
+        &self,
+        path: &str,
+        name: &str,
+        entries: &BTreeMap<String, T>,
+        what: &str,
+        table: &str,
+    ) -> Result<(), CaseError> {
+        let defined: Vec<&str> = entries.keys().map(String::as_str).collect();
+        let defined = if defined.is_empty() {
+            "none".to_string()
+        } else {
+            defined.join(", ")
+        };
+        self.check(
+            entries.contains_key(name),
+            path,
+            format!("\"{name}\""),
+            format!("must name a {what} defined under [{table}]; defined: {defined}"),
+        )
     }
 
     /// A finite number.

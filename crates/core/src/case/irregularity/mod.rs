@@ -20,7 +20,6 @@ pub use crate::irregularity::{LeftRight, SamplingMethod};
 pub use spec::{
     AarSpec, DEFAULT_N_FREQUENCIES, DEFAULT_WAVELENGTH_MAX_M, DEFAULT_WAVELENGTH_MIN_M,
     Iso8608Spec, LeeKimCoefficientsSpec, LeeKimSpec, MAX_N_FREQUENCIES, MeasuredSpec, NoneSpec,
-    SamplingKeys,
 };
 
 crate::tagged_enum! {

@@ -11,26 +11,6 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields)]
 pub struct NoneSpec {}
 
-/// The sampling keys shared by every random spectrum, as written (path
-/// names unparsed, for the checks).
-#[derive(Debug, Clone, PartialEq)]
-pub struct SamplingKeys {
-    /// Random seed.
-    pub seed: u64,
-    /// Factor on every generated profile.
-    pub amplitude_scale: f64,
-    /// Shortest wavelength generated, m.
-    pub wavelength_min_m: f64,
-    /// Longest wavelength generated, m.
-    pub wavelength_max_m: f64,
-    /// Sampling method.
-    pub method: SamplingMethod,
-    /// Number of frequencies of the trigonometric series.
-    pub n_frequencies: u32,
-    /// Paths that receive a profile (the others are zero).
-    pub paths: Vec<String>,
-}
-
 fn default_seed() -> u64 {
     1
 }
@@ -65,7 +45,7 @@ pub const DEFAULT_N_FREQUENCIES: u32 = 1000;
 pub const MAX_N_FREQUENCIES: u32 = 1_000_000;
 
 /// Declares the spec struct of a random spectrum with the shared sampling
-/// keys appended, and its [`SamplingKeys`] and [`Sampling`] accessors.
+/// keys appended, and its [`Sampling`] accessor.
 macro_rules! random_spec {
     (
         $(#[$meta:meta])*
@@ -104,19 +84,6 @@ macro_rules! random_spec {
         }
 
         impl $name {
-            /// The shared sampling keys as written.
-            pub fn sampling_keys(&self) -> SamplingKeys {
-                SamplingKeys {
-                    seed: self.seed,
-                    amplitude_scale: self.amplitude_scale,
-                    wavelength_min_m: self.wavelength_min_m,
-                    wavelength_max_m: self.wavelength_max_m,
-                    method: self.method,
-                    n_frequencies: self.n_frequencies,
-                    paths: self.paths.clone(),
-                }
-            }
-
             /// How the spectrum is sampled (path names parsed; unknown
             /// names, which the checks reject, are left out).
             pub fn sampling(&self) -> Sampling {

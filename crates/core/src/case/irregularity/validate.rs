@@ -1,10 +1,10 @@
 //! Checks of `[irregularity]`: classes, ranges, the band, path names.
 
 use super::IrregularitySpec;
-use super::spec::{MAX_N_FREQUENCIES, SamplingKeys};
+use super::spec::MAX_N_FREQUENCIES;
 use crate::case::suggest::closest;
 use crate::case::{CaseError, Validator};
-use crate::irregularity::TrackPath;
+use crate::irregularity::{Sampling, TrackPath};
 
 impl IrregularitySpec {
     /// Semantic checks below `path`.
@@ -12,7 +12,7 @@ impl IrregularitySpec {
         match self {
             IrregularitySpec::None(_) => Ok(()),
             IrregularitySpec::Iso8608(s) => {
-                validate_sampling(&s.sampling_keys(), v, path)?;
+                validate_sampling(&s.sampling(), &s.paths, v, path)?;
                 let key = |k: &str| format!("{path}.{k}");
                 match (s.class, s.gd_n0_m3) {
                     (Some(_), Some(g)) => {
@@ -41,7 +41,7 @@ impl IrregularitySpec {
                 )
             }
             IrregularitySpec::Aar(s) => {
-                validate_sampling(&s.sampling_keys(), v, path)?;
+                validate_sampling(&s.sampling(), &s.paths, v, path)?;
                 let key = |k: &str| format!("{path}.{k}");
                 v.check(
                     (1..=6).contains(&s.class),
@@ -79,7 +79,7 @@ impl IrregularitySpec {
                 v.positive(&key("safety_factor"), s.safety_factor, "a factor")
             }
             IrregularitySpec::LeeKim(s) => {
-                validate_sampling(&s.sampling_keys(), v, path)?;
+                validate_sampling(&s.sampling(), &s.paths, v, path)?;
                 for (family, c) in [
                     ("running", &s.running),
                     ("guide", &s.guide),
@@ -113,8 +113,13 @@ impl IrregularitySpec {
     }
 }
 
-/// Checks the shared sampling keys.
-fn validate_sampling(s: &SamplingKeys, v: &Validator<'_>, path: &str) -> Result<(), CaseError> {
+/// Checks the shared sampling keys (`paths`: the path names as written).
+fn validate_sampling(
+    s: &Sampling,
+    paths: &[String],
+    v: &Validator<'_>,
+    path: &str,
+) -> Result<(), CaseError> {
     let key = |k: &str| format!("{path}.{k}");
     v.non_negative(&key("amplitude_scale"), s.amplitude_scale, "a factor")?;
     v.positive(
@@ -143,7 +148,7 @@ fn validate_sampling(s: &SamplingKeys, v: &Validator<'_>, path: &str) -> Result<
         format!("must be between 1 and {MAX_N_FREQUENCIES}"),
     )?;
     let names: Vec<&str> = TrackPath::ALL.iter().map(|p| p.name()).collect();
-    for (i, p) in s.paths.iter().enumerate() {
+    for (i, p) in paths.iter().enumerate() {
         let k = format!("{path}.paths[{i}]");
         if TrackPath::from_name(p).is_none() {
             let hint = closest(p, names.iter().copied())
@@ -156,7 +161,7 @@ fn validate_sampling(s: &SamplingKeys, v: &Validator<'_>, path: &str) -> Result<
             ));
         }
         v.check(
-            !s.paths[..i].contains(p),
+            !paths[..i].contains(p),
             &k,
             format!("\"{p}\""),
             "each path may be listed once",

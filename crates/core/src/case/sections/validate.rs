@@ -19,15 +19,7 @@ pub(crate) fn check_ref(
     path: &str,
     name: &str,
 ) -> Result<(), CaseError> {
-    v.check(
-        spec.sections.contains_key(name),
-        path,
-        format!("\"{name}\""),
-        format!(
-            "must name a section defined under [sections]; defined: {}",
-            materials::list_or_none(spec.sections.keys())
-        ),
-    )
+    v.defined(path, name, &spec.sections, "section", "sections")
 }
 
 fn validate_section(
