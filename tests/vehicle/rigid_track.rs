@@ -4,9 +4,9 @@
 //! solution `(−ω²M + iωC + K) X = F`.
 
 use monorail_vbi_core::case::vehicle::VehicleSpec;
+use monorail_vbi_core::integrate::rigid_track::{RigidTrackRun, run_car, run_train};
 use monorail_vbi_core::integrate::scheme::Scheme;
 use monorail_vbi_core::irregularity::TrackPath;
-use monorail_vbi_core::vehicle::rigid_track::{RigidTrackRun, run_car, run_train};
 use monorail_vbi_core::vehicle::{
     DofName, GRAVITY_M_PER_S2, PassengerLoad, Train, TyreKind, VehicleModel,
 };

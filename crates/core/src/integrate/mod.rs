@@ -1,7 +1,9 @@
-//! Time integration: Newmark and HHT-α schemes for the coupled system.
+//! Time integration: Newmark and HHT-α schemes for the coupled system, and
+//! vehicles on a rigid track.
 
 pub mod coupled;
 pub mod lti;
+pub mod rigid_track;
 pub mod scheme;
 
 /// A simulation that failed.

@@ -1,6 +1,7 @@
 //! Rigid multibody straddle-monorail vehicles assembled from parts (bodies,
-//! suspension elements, tyres), trains, static equilibrium, natural modes
-//! and runs on a rigid track.
+//! suspension elements, tyres), trains, static equilibrium and natural
+//! modes (runs on a rigid track are time integrations, beside the
+//! integrators).
 //!
 //! # Model
 //!
@@ -51,7 +52,6 @@ mod body;
 mod equilibrium;
 mod model;
 mod modes;
-pub mod rigid_track;
 mod suspension;
 mod train;
 mod tyre;

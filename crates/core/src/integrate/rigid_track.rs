@@ -8,10 +8,10 @@
 //! `ṡ = ±v dr/dx` (the rate term of the moving contact). It starts from
 //! the static equilibrium and is integrated with [`LtiStepper`].
 
-use super::{StaticEquilibrium, Train, VehicleModel};
-use crate::integrate::lti::LtiStepper;
-use crate::integrate::scheme::Scheme;
+use super::lti::LtiStepper;
+use super::scheme::Scheme;
 use crate::irregularity::TrackPath;
+use crate::vehicle::{StaticEquilibrium, Train, VehicleModel};
 use nalgebra::{DMatrix, DVector};
 
 /// Settings of a rigid-track run.

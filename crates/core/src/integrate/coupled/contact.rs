@@ -1,0 +1,275 @@
+//! Contact kinematics of the tyres: each tyre's constant coefficients, its
+//! modal participation ψ and ψ′ under the moving contact point, the surface
+//! r and ṙ it sees along its normal, the compression Δ, Δ̇ of the module
+//! docs, and the active set of unilateral tyres.
+
+use super::super::scheme::NewmarkCoefficients;
+use super::linear::dot;
+use super::system::CoupledSystem;
+use crate::coupling::{SectionPoint, Surface};
+use crate::irregularity::TrackPath;
+use faer::Mat;
+
+/// One tyre contact, with its constant coefficients.
+pub(super) struct Tyre {
+    pub(super) car: usize,
+    /// Range into the flattened g arrays.
+    pub(super) g: std::ops::Range<usize>,
+    pub(super) k: f64,
+    pub(super) c: f64,
+    pub(super) preload: f64,
+    /// w_c = (1+α)(k + c₁c).
+    pub(super) w: f64,
+    beam: usize,
+    offset_m: f64,
+    point: SectionPoint,
+    path: TrackPath,
+    /// Index in the caller's contact list.
+    pub(super) user: usize,
+}
+
+/// Every tyre contact (grouped by car) and its geometry at the current step.
+pub(super) struct Contacts {
+    nm: usize,
+    pub(super) tyres: Vec<Tyre>,
+    g_dof: Vec<usize>,
+    g_val: Vec<f64>,
+    // Per-contact geometry (columns = internal contacts).
+    pub(super) psi: Mat<f64>,
+    pub(super) dpsi: Mat<f64>,
+    pub(super) r: Vec<f64>,
+    pub(super) rdot: Vec<f64>,
+    /// On-bridge flags in the internal and in the caller's order.
+    pub(super) on: Vec<bool>,
+    pub(super) on_user: Vec<bool>,
+    /// ψ and ψ′ of the moving forces.
+    pub(super) fpsi: Mat<f64>,
+    fdpsi: Mat<f64>,
+    patch_work: Vec<f64>,
+    /// Unilateral tyres: which are in contact (internal order).
+    pub(super) active: Vec<bool>,
+}
+
+/// Most active-set passes in one step; a contact still switching after
+/// them keeps the last pass's state (a tyre chattering at the instant of
+/// touch-down within one step).
+pub(super) const MAX_ACTIVE_SET_PASSES: usize = 8;
+
+impl Contacts {
+    /// The contacts of `sys` in the internal order (grouped by car, stable)
+    /// with w_c from the scheme's coefficients; geometry zero, all active.
+    pub(super) fn new(sys: &CoupledSystem<'_>, coef: &NewmarkCoefficients) -> Self {
+        let nm = sys.modal.omega.len();
+        let fa = 1.0 + coef.alpha;
+
+        // Internal order: contacts grouped by car (stable).
+        let mut order: Vec<usize> = (0..sys.contacts.len()).collect();
+        order.sort_by_key(|&i| sys.contacts[i].car);
+        let (mut g_dof, mut g_val, mut tyres) = (Vec::new(), Vec::new(), Vec::new());
+        for &u in &order {
+            let c = &sys.contacts[u];
+            let start = g_dof.len();
+            for &(d, w) in &c.g {
+                g_dof.push(d);
+                g_val.push(w);
+            }
+            tyres.push(Tyre {
+                car: c.car,
+                g: start..g_dof.len(),
+                k: c.stiffness_n_per_m,
+                c: c.damping_n_s_per_m,
+                preload: c.preload_n,
+                w: fa * (c.stiffness_n_per_m + coef.c1 * c.damping_n_s_per_m),
+                beam: c.beam,
+                offset_m: c.offset_m,
+                point: c.point,
+                path: c.path,
+                user: u,
+            });
+        }
+        let nc = tyres.len();
+        let nf = sys.forces.len();
+        Contacts {
+            nm,
+            tyres,
+            g_dof,
+            g_val,
+            psi: Mat::zeros(nm, nc),
+            dpsi: Mat::zeros(nm, nc),
+            r: vec![0.0; nc],
+            rdot: vec![0.0; nc],
+            on: vec![false; nc],
+            on_user: vec![false; nc],
+            fpsi: Mat::zeros(nm, nf),
+            fdpsi: Mat::zeros(nm, nf),
+            patch_work: vec![0.0; 2 * nm],
+            active: vec![true; nc],
+        }
+    }
+
+    /// The generalized direction g_c of a tyre: (DOF indices, weights).
+    #[inline]
+    pub(super) fn g(&self, t: &Tyre) -> (&[usize], &[f64]) {
+        (&self.g_dof[t.g.clone()], &self.g_val[t.g.clone()])
+    }
+
+    /// The flattened g arrays (DOF indices, weights) that [`Tyre::g`]
+    /// ranges index.
+    pub(super) fn g_arrays(&self) -> (&[usize], &[f64]) {
+        (&self.g_dof, &self.g_val)
+    }
+
+    /// Contact geometry at step n: ψ, ψ′, r, ṙ and on-bridge flags of the
+    /// tyres, ψ of the moving forces.
+    pub(super) fn update(&mut self, sys: &CoupledSystem<'_>, n: usize) {
+        let nm = self.nm;
+        let s = sys.position_m[n];
+        let v = sys.speed_mps[n];
+        for (i, t) in self.tyres.iter().enumerate() {
+            let xc = s + t.offset_m;
+            let on = nm > 0
+                && sys.shapes.contact_patch(
+                    t.beam,
+                    xc,
+                    sys.patch_half_m,
+                    &t.point,
+                    self.psi.col_as_slice_mut(i),
+                    self.dpsi.col_as_slice_mut(i),
+                    &mut self.patch_work,
+                );
+            self.on[i] = on;
+            self.on_user[t.user] = on;
+            if !sys.convective {
+                self.dpsi.col_as_slice_mut(i).fill(0.0);
+            }
+            let (mut r, mut dr) = patch_surface(sys.surface, t.path, xc, sys.patch_half_m);
+            let (taper, dtaper) = fade(xc, sys.fade_in_start_m, sys.fade_in_m);
+            dr = dr * taper + r * dtaper;
+            r *= taper;
+            // The surface value is in global +y/+z; the tyre sees its
+            // component along its normal.
+            let proj = if t.path.is_vertical() {
+                t.point.normal_z
+            } else {
+                t.point.normal_y
+            };
+            self.r[i] = r * proj;
+            self.rdot[i] = v * dr * proj;
+            if on && let Some(h) = &sys.prescribed_bridge {
+                // The beam motion under the tyre becomes part of the surface.
+                let (q, qd) = (&h.q[n * nm..(n + 1) * nm], &h.qd[n * nm..(n + 1) * nm]);
+                let psi = self.psi.col_as_slice(i);
+                let dpsi = self.dpsi.col_as_slice(i);
+                self.r[i] += dot(psi, q);
+                self.rdot[i] += dot(psi, qd) + v * dot(dpsi, q);
+                self.on[i] = false;
+                self.on_user[t.user] = false;
+            }
+        }
+        if nm > 0 {
+            for (i, f) in sys.forces.iter().enumerate() {
+                let psi = self.fpsi.col_as_slice_mut(i);
+                let dpsi = self.fdpsi.col_as_slice_mut(i);
+                sys.shapes.contact_patch(
+                    f.beam,
+                    s + f.offset_m,
+                    sys.patch_half_m,
+                    &f.point,
+                    psi,
+                    dpsi,
+                    &mut self.patch_work,
+                );
+            }
+        }
+    }
+
+    /// Compression Δ_c = d0 + ψ_cᵀq − g_cᵀx and its rate
+    /// Δ̇_c = dd0 + ψ_cᵀq̇ + v ψ_c′ᵀq − g_cᵀẋ of contact `i` (the ψ terms
+    /// only on the bridge); `o` is the first DOF of its car, and (d0, dd0)
+    /// are (r_c, ṙ_c) for the full compression or zero for its part linear
+    /// in the state.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn compression(
+        &self,
+        i: usize,
+        o: usize,
+        (d0, dd0): (f64, f64),
+        q: &[f64],
+        qd: &[f64],
+        x: &[f64],
+        xd: &[f64],
+        v: f64,
+    ) -> (f64, f64) {
+        let (gd, gv) = self.g(&self.tyres[i]);
+        let mut d = d0;
+        let mut dd = dd0;
+        for (&j, &w) in gd.iter().zip(gv) {
+            d -= w * x[o + j];
+            dd -= w * xd[o + j];
+        }
+        if self.on[i] {
+            let psi = self.psi.col_as_slice(i);
+            let dpsi = self.dpsi.col_as_slice(i);
+            d += dot(psi, q);
+            dd += dot(psi, qd) + v * dot(dpsi, q);
+        }
+        (d, dd)
+    }
+
+    /// One active-set pass of unilateral tyres: a tyre is in contact when
+    /// its force (computed as if it were, in the caller's order) is
+    /// compressive. Marks the cars whose set changed in `car_dirty`;
+    /// returns whether any changed.
+    pub(super) fn update_active_set(&mut self, force_user: &[f64], car_dirty: &mut [bool]) -> bool {
+        let mut changed = false;
+        for (i, t) in self.tyres.iter().enumerate() {
+            let touching = force_user[t.user] > 0.0;
+            if touching != self.active[i] {
+                changed = true;
+                self.active[i] = touching;
+                car_dirty[t.car] = true;
+            }
+        }
+        changed
+    }
+
+    /// Zeroes the force of every tyre off the surface.
+    pub(super) fn release_inactive(&self, force_user: &mut [f64]) {
+        for (i, t) in self.tyres.iter().enumerate() {
+            if !self.active[i] {
+                force_user[t.user] = 0.0;
+            }
+        }
+    }
+}
+
+/// The surface under a contact patch of half-length `h`: the patch mean
+/// of r (3-point Gauss–Legendre; the profiles are smooth on the patch
+/// scale) and the exact slope of that mean, (r(x+h) − r(x−h)) / 2h.
+fn patch_surface(surface: &dyn Surface, path: TrackPath, x: f64, h: f64) -> (f64, f64) {
+    if h <= 0.0 {
+        return surface.value_slope(path, x);
+    }
+    let g = h * (0.6f64).sqrt();
+    let r = (5.0 * surface.value_slope(path, x - g).0
+        + 8.0 * surface.value_slope(path, x).0
+        + 5.0 * surface.value_slope(path, x + g).0)
+        / 18.0;
+    let dr = (surface.value_slope(path, x + h).0 - surface.value_slope(path, x - h).0) / (2.0 * h);
+    (r, dr)
+}
+
+/// Half-cosine taper from 0 at `start` to 1 at `start + len` and its
+/// x-derivative.
+fn fade(x: f64, start: f64, len: f64) -> (f64, f64) {
+    if len <= 0.0 || x >= start + len {
+        (1.0, 0.0)
+    } else if x <= start {
+        (0.0, 0.0)
+    } else {
+        let u = (x - start) / len;
+        let pi = std::f64::consts::PI;
+        (0.5 - 0.5 * (pi * u).cos(), 0.5 * pi / len * (pi * u).sin())
+    }
+}

@@ -1,0 +1,486 @@
+//! The linear solve of a step: the effective system K̂ Δu = R of the module
+//! docs, reduced per car by the constant blocks V_k⁻¹, h_c and (I − E_k),
+//! and on the bridge either by the Schur complement on the modes or by the
+//! Woodbury identity on the contacts. Also the small dense kernels the
+//! stepper shares.
+
+use super::super::SimError;
+use super::super::scheme::NewmarkCoefficients;
+use super::contact::{Contacts, Tyre};
+use super::system::{Car, CarBlock, CoupledSystem, Elimination};
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::{Mat, Par};
+use nalgebra::{DMatrix, DVector};
+
+/// Column-major small dense matrix times vector: y ← y + A x (n × n).
+#[inline]
+pub(super) fn matvec_add(a: &[f64], n: usize, x: &[f64], y: &mut [f64]) {
+    for (j, col) in a.chunks_exact(n).enumerate() {
+        let xj = x[j];
+        if xj != 0.0 {
+            for (yi, aij) in y.iter_mut().zip(col) {
+                *yi += aij * xj;
+            }
+        }
+    }
+}
+
+/// Dot product with four partial sums, so that it vectorizes (a plain
+/// floating-point reduction does not).
+#[inline]
+pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        acc[0] += x[0] * y[0];
+        acc[1] += x[1] * y[1];
+        acc[2] += x[2] * y[2];
+        acc[3] += x[3] * y[3];
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// A car's step blocks: V⁻¹ (column-major), h_c per contact (flattened),
+/// (I − E)ᵀ.
+type CarBlocks = (Vec<f64>, Vec<f64>, Mat<f64>);
+
+/// The constant blocks of car `k` with the contacts in `active` only:
+/// V⁻¹ (column-major), h_c = V⁻¹g_c for every contact of the car (an
+/// inactive one's is unused) and (I − E)ᵀ with E's rows and columns of
+/// inactive contacts zero.
+#[allow(clippy::too_many_arguments)]
+fn car_blocks(
+    k: usize,
+    car: &CarBlock,
+    coef: &NewmarkCoefficients,
+    tyres: &[Tyre],
+    active: &[bool],
+    g_dof: &[usize],
+    g_val: &[f64],
+) -> Result<CarBlocks, SimError> {
+    let fa = 1.0 + coef.alpha;
+    let n = car.mass.nrows();
+    let nc = tyres.len();
+    let mut v = &car.mass * coef.c0 + (&car.damping * coef.c1 + &car.stiffness) * fa;
+    for (t, _) in tyres.iter().zip(active).filter(|(_, a)| **a) {
+        let g = dense_g(&g_dof[t.g.clone()], &g_val[t.g.clone()], n);
+        v += &g * g.transpose() * t.w;
+    }
+    let v_inv = invert(&v, &format!("the step matrix of car {k}"))?;
+    let mut h = Vec::with_capacity(nc * n);
+    for t in tyres {
+        let hc = &v_inv * dense_g(&g_dof[t.g.clone()], &g_val[t.g.clone()], n);
+        h.extend(hc.iter());
+    }
+    // (I − E)ᵀ with E[c, d] = w_c g_cᵀ h_d over the active contacts.
+    let mut imek_t = Mat::zeros(nc, nc);
+    for a in 0..nc {
+        let ta = &tyres[a];
+        for b in 0..nc {
+            let e = if active[a] && active[b] {
+                let hb = &h[b * n..(b + 1) * n];
+                let gh: f64 = g_dof[ta.g.clone()]
+                    .iter()
+                    .zip(&g_val[ta.g.clone()])
+                    .map(|(&d, &gv)| gv * hb[d])
+                    .sum();
+                ta.w * gh
+            } else {
+                0.0
+            };
+            imek_t[(b, a)] = if a == b { 1.0 } else { 0.0 } - e;
+        }
+    }
+    Ok((col_major(&v_inv), h, imek_t))
+}
+
+fn invert(m: &DMatrix<f64>, what: &str) -> Result<DMatrix<f64>, SimError> {
+    m.clone()
+        .try_inverse()
+        .filter(|inv| inv.iter().all(|v| v.is_finite()))
+        .ok_or_else(|| SimError::Setup(format!("{what} is singular")))
+}
+
+pub(super) fn col_major(m: &DMatrix<f64>) -> Vec<f64> {
+    // nalgebra stores column-major.
+    m.as_slice().to_vec()
+}
+
+/// Expands a sparse generalized direction to a dense vector of length n.
+pub(super) fn dense_g(dofs: &[usize], w: &[f64], n: usize) -> DVector<f64> {
+    let mut v = DVector::zeros(n);
+    for (&d, &wv) in dofs.iter().zip(w) {
+        v[d] += wv;
+    }
+    v
+}
+
+/// A car's constant step blocks with its active contacts.
+struct CarStep {
+    /// V⁻¹, column-major.
+    v_inv: Vec<f64>,
+    /// (I − E_k)ᵀ.
+    imek_t: Mat<f64>,
+}
+
+/// The constant blocks of the step matrix and the workspaces of its solve.
+pub(super) struct StepSolve {
+    /// Diagonal of the modal effective matrix,
+    /// A_b = c₀ + (1+α)(c₁ 2ξω + ω²).
+    a_b: Vec<f64>,
+    cars: Vec<CarStep>,
+    /// h_c = V⁻¹g_c, flattened (each of its car's size), start per tyre.
+    h: Vec<f64>,
+    h_start: Vec<usize>,
+    /// b_c and the columns of Y = B (I − E)ᵀ per contact.
+    b: Mat<f64>,
+    y: Mat<f64>,
+    /// z_k = V_k⁻¹R_k (stacked).
+    zv: Vec<f64>,
+    /// Schur path: S, its LU factors' right-hand side and permutation.
+    s: Mat<f64>,
+    sol: Mat<f64>,
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
+    /// Woodbury path: whether it is used, A⁻¹Ψ, the capacitance matrix and
+    /// its permutation and right-hand side.
+    woodbury: bool,
+    w1: Mat<f64>,
+    cap: Mat<f64>,
+    cperm: Vec<usize>,
+    cperm_inv: Vec<usize>,
+    csol: Mat<f64>,
+    stack: MemBuffer,
+}
+
+impl StepSolve {
+    /// Checks the mass matrices, factors the constant car blocks with every
+    /// contact active, picks the elimination and sizes the workspaces.
+    pub(super) fn new(
+        sys: &CoupledSystem<'_>,
+        coef: &NewmarkCoefficients,
+        layout: &[Car],
+        contacts: &Contacts,
+    ) -> Result<Self, SimError> {
+        let nm = sys.modal.omega.len();
+        let nv = layout.last().map_or(0, |c| c.offset + c.n);
+        let fa = 1.0 + coef.alpha;
+        let a_b: Vec<f64> = (0..nm)
+            .map(|i| {
+                let om = sys.modal.omega[i];
+                coef.c0 + fa * (coef.c1 * 2.0 * sys.modal.zeta[i] * om + om * om)
+            })
+            .collect();
+        let tyres = &contacts.tyres;
+        let (g_dof, g_val) = contacts.g_arrays();
+        let mut cars = Vec::with_capacity(sys.cars.len());
+        let mut h = Vec::new();
+        let mut h_start = vec![0; tyres.len()];
+        let all_active = vec![true; tyres.len()];
+        for (k, car) in sys.cars.iter().enumerate() {
+            let (n, first, nc) = (layout[k].n, layout[k].first, layout[k].nc);
+            invert(&car.mass, &format!("the mass matrix of car {k}"))?;
+            let (v_inv, hk, imek_t) = car_blocks(
+                k,
+                car,
+                coef,
+                &tyres[first..first + nc],
+                &all_active[first..first + nc],
+                g_dof,
+                g_val,
+            )?;
+            for i in 0..nc {
+                h_start[first + i] = h.len() + i * n;
+            }
+            h.extend(hk);
+            cars.push(CarStep { v_inv, imek_t });
+        }
+
+        let nc = tyres.len();
+        // Schur on the modes costs ~n_m²n_c + n_m³ per step, Woodbury on
+        // the contacts ~2n_c²n_m + n_c³: take the cheaper.
+        let (fm, fc) = (nm as f64, nc as f64);
+        let woodbury = nm > 0
+            && nc > 0
+            && match sys.elimination {
+                Elimination::Auto => 2.0 * fc * fc * fm + fc.powi(3) < fm * fm * fc + fm.powi(3),
+                Elimination::Modes => false,
+                Elimination::Contacts => true,
+            };
+        let (wn, wc) = if woodbury { (nm, nc) } else { (0, 0) };
+        let dim = nm.max(wc);
+        let lu_req = faer::linalg::lu::partial_pivoting::factor::lu_in_place_scratch::<usize, f64>(
+            dim,
+            dim,
+            Par::Seq,
+            Default::default(),
+        );
+        let solve_req = faer::linalg::lu::partial_pivoting::solve::solve_in_place_scratch::<
+            usize,
+            f64,
+        >(dim, 1, Par::Seq);
+        Ok(StepSolve {
+            a_b,
+            cars,
+            h,
+            h_start,
+            b: Mat::zeros(nm, nc),
+            y: Mat::zeros(nm, nc),
+            zv: vec![0.0; nv],
+            s: Mat::zeros(nm, nm),
+            sol: Mat::zeros(nm, 1),
+            perm: vec![0; nm],
+            perm_inv: vec![0; nm],
+            woodbury,
+            w1: Mat::zeros(wn, wc),
+            cap: Mat::zeros(wc, wc),
+            cperm: vec![0; wc],
+            cperm_inv: vec![0; wc],
+            csol: Mat::zeros(wc, 1),
+            stack: MemBuffer::new(lu_req.or(solve_req)),
+        })
+    }
+
+    /// Rebuilds the constant blocks of car `k` for the contacts now active
+    /// (allocates; only when a tyre lifts off or touches down).
+    pub(super) fn rebuild_car(
+        &mut self,
+        k: usize,
+        car: &CarBlock,
+        coef: &NewmarkCoefficients,
+        layout: &Car,
+        contacts: &Contacts,
+    ) -> Result<(), SimError> {
+        let (first, nc) = (layout.first, layout.nc);
+        let (g_dof, g_val) = contacts.g_arrays();
+        let (v_inv, h, imek_t) = car_blocks(
+            k,
+            car,
+            coef,
+            &contacts.tyres[first..first + nc],
+            &contacts.active[first..first + nc],
+            g_dof,
+            g_val,
+        )?;
+        let start = if nc > 0 { self.h_start[first] } else { 0 };
+        self.h[start..start + h.len()].copy_from_slice(&h);
+        self.cars[k].v_inv = v_inv;
+        self.cars[k].imek_t = imek_t;
+        Ok(())
+    }
+
+    /// Solves K̂ Δu = R in place: `rhs` holds R (modes then cars) on entry
+    /// and Δu on return. `v` is the train speed and `fa` = 1 + α. Returns
+    /// false if the modal system is singular.
+    pub(super) fn solve(
+        &mut self,
+        rhs: &mut [f64],
+        layout: &[Car],
+        contacts: &Contacts,
+        v: f64,
+        fa: f64,
+    ) -> bool {
+        let nm = self.a_b.len();
+        let nv = self.zv.len();
+        for (car, blocks) in layout.iter().zip(&self.cars) {
+            let (o, n) = (car.offset, car.n);
+            // z_k = V_k⁻¹ R_k.
+            let z = &mut self.zv[o..o + n];
+            z.fill(0.0);
+            matvec_add(&blocks.v_inv, n, &rhs[nm + o..nm + o + n], z);
+        }
+        // b_c = w_c ψ_c + (1+α) v c_c ψ_c′ and the modal right-hand side
+        // R_b + Σ_c w_c ψ_c (g_cᵀ z).
+        let mut any_on = false;
+        for (i, t) in contacts.tyres.iter().enumerate() {
+            if !contacts.on[i] || !contacts.active[i] {
+                self.b.col_as_slice_mut(i).fill(0.0);
+                continue;
+            }
+            any_on = true;
+            let e = fa * v * t.c;
+            let o = layout[t.car].offset;
+            let (gd, gv) = contacts.g(t);
+            let gz: f64 = gd.iter().zip(gv).map(|(&d, &w)| w * self.zv[o + d]).sum();
+            let wgz = t.w * gz;
+            let psi = contacts.psi.col_as_slice(i);
+            let dpsi = contacts.dpsi.col_as_slice(i);
+            let b = self.b.col_as_slice_mut(i);
+            for m in 0..nm {
+                b[m] = t.w * psi[m] + e * dpsi[m];
+                rhs[m] += wgz * psi[m];
+            }
+        }
+        // Δq from the Schur complement S = A_b + Σ_k Ψ_k (I − E_k) B_kᵀ.
+        // Off-bridge contacts have ψ = b = 0 and drop out of the products.
+        let dq_ok = if nm == 0 {
+            true
+        } else if !any_on {
+            for m in 0..nm {
+                rhs[m] /= self.a_b[m];
+            }
+            true
+        } else {
+            for (car, blocks) in layout.iter().zip(&self.cars) {
+                if car.nc == 0 {
+                    continue;
+                }
+                let (f0, nc) = (car.first, car.nc);
+                if !contacts.on[f0..f0 + nc].iter().any(|&o| o) {
+                    self.y.as_mut().subcols_mut(f0, nc).fill(0.0);
+                    continue;
+                }
+                faer::linalg::matmul::matmul(
+                    self.y.as_mut().subcols_mut(f0, nc),
+                    faer::Accum::Replace,
+                    self.b.as_ref().subcols(f0, nc),
+                    blocks.imek_t.as_ref(),
+                    1.0,
+                    Par::Seq,
+                );
+            }
+            if self.woodbury {
+                self.solve_woodbury(&contacts.psi, &mut rhs[..nm])
+            } else {
+                self.solve_schur(&contacts.psi, &mut rhs[..nm])
+            }
+        };
+        if !dq_ok {
+            return false;
+        }
+        // rhs[..nm] = Δq. Car increments: Δx_k = z_k + Σ_c (b_cᵀΔq) h_c.
+        rhs[nm..nm + nv].copy_from_slice(&self.zv);
+        for (i, t) in contacts.tyres.iter().enumerate() {
+            if !contacts.on[i] || !contacts.active[i] {
+                continue;
+            }
+            let o = layout[t.car].offset;
+            let n = layout[t.car].n;
+            let beta = dot(self.b.col_as_slice(i), &rhs[..nm]);
+            let h = &self.h[self.h_start[i]..self.h_start[i] + n];
+            for (r, hv) in rhs[nm + o..nm + o + n].iter_mut().zip(h) {
+                *r += beta * hv;
+            }
+        }
+        true
+    }
+
+    /// Solves S Δq = r in place with S = A_b + Ψ Yᵀ formed and factored
+    /// (cost O(n_m² n_c + n_m³)). Returns false if S is singular.
+    fn solve_schur(&mut self, psi: &Mat<f64>, r: &mut [f64]) -> bool {
+        let nm = self.a_b.len();
+        self.s.fill(0.0);
+        for m in 0..nm {
+            self.s[(m, m)] = self.a_b[m];
+        }
+        faer::linalg::matmul::matmul(
+            self.s.as_mut(),
+            faer::Accum::Add,
+            psi.as_ref(),
+            self.y.as_ref().transpose(),
+            1.0,
+            Par::Seq,
+        );
+        let stack = MemStack::new(&mut self.stack);
+        faer::linalg::lu::partial_pivoting::factor::lu_in_place(
+            self.s.as_mut(),
+            &mut self.perm,
+            &mut self.perm_inv,
+            Par::Seq,
+            stack,
+            Default::default(),
+        );
+        if (0..nm).any(|i| {
+            let d = self.s[(i, i)];
+            d == 0.0 || !d.is_finite()
+        }) {
+            return false;
+        }
+        self.sol.col_as_slice_mut(0).copy_from_slice(r);
+        let perm = faer::perm::PermRef::new_checked(&self.perm, &self.perm_inv, nm);
+        faer::linalg::lu::partial_pivoting::solve::solve_in_place(
+            self.s.as_ref(),
+            self.s.as_ref(),
+            perm,
+            self.sol.as_mut(),
+            Par::Seq,
+            stack,
+        );
+        r.copy_from_slice(self.sol.col_as_slice(0));
+        true
+    }
+
+    /// Solves S Δq = r in place by the Woodbury identity on the diagonal
+    /// A_b: S⁻¹ = A⁻¹ − A⁻¹Ψ (I + YᵀA⁻¹Ψ)⁻¹ YᵀA⁻¹ (cost O(n_c² n_m + n_c³),
+    /// cheaper than the Schur form when there are more modes than
+    /// contacts). Returns false if the capacitance matrix is singular.
+    fn solve_woodbury(&mut self, psi_all: &Mat<f64>, r: &mut [f64]) -> bool {
+        let nm = self.a_b.len();
+        let nc = psi_all.ncols();
+        for c in 0..nc {
+            let psi = psi_all.col_as_slice(c);
+            let w = self.w1.col_as_slice_mut(c);
+            for m in 0..nm {
+                w[m] = psi[m] / self.a_b[m];
+            }
+        }
+        self.cap.fill(0.0);
+        for c in 0..nc {
+            self.cap[(c, c)] = 1.0;
+        }
+        faer::linalg::matmul::matmul(
+            self.cap.as_mut(),
+            faer::Accum::Add,
+            self.y.as_ref().transpose(),
+            self.w1.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        let stack = MemStack::new(&mut self.stack);
+        faer::linalg::lu::partial_pivoting::factor::lu_in_place(
+            self.cap.as_mut(),
+            &mut self.cperm,
+            &mut self.cperm_inv,
+            Par::Seq,
+            stack,
+            Default::default(),
+        );
+        if (0..nc).any(|i| {
+            let d = self.cap[(i, i)];
+            d == 0.0 || !d.is_finite()
+        }) {
+            return false;
+        }
+        for m in 0..nm {
+            r[m] /= self.a_b[m];
+        }
+        {
+            let t = self.csol.col_as_slice_mut(0);
+            for (c, tc) in t.iter_mut().enumerate() {
+                *tc = dot(self.y.col_as_slice(c), r);
+            }
+        }
+        let perm = faer::perm::PermRef::new_checked(&self.cperm, &self.cperm_inv, nc);
+        faer::linalg::lu::partial_pivoting::solve::solve_in_place(
+            self.cap.as_ref(),
+            self.cap.as_ref(),
+            perm,
+            self.csol.as_mut(),
+            Par::Seq,
+            stack,
+        );
+        let u = self.csol.col_as_slice(0);
+        for (c, &uc) in u.iter().enumerate() {
+            if uc != 0.0 {
+                for (rm, wm) in r.iter_mut().zip(self.w1.col_as_slice(c)) {
+                    *rm -= wm * uc;
+                }
+            }
+        }
+        true
+    }
+}

@@ -1,0 +1,454 @@
+//! The allocation-free time stepper of the coupled system and the view of
+//! its state handed to observers: Newmark / HHT-α predictors and update, the
+//! active-set passes of unilateral tyres, initial state and divergence
+//! checks.
+
+use super::super::SimError;
+use super::super::scheme::NewmarkCoefficients;
+use super::contact::{Contacts, MAX_ACTIVE_SET_PASSES};
+use super::linear::{StepSolve, col_major, dense_g};
+use super::system::{Car, CoupledSystem};
+use nalgebra::DVector;
+
+/// The state after a step, handed to observers.
+#[derive(Debug)]
+pub struct StepView<'a> {
+    /// Step index (0 = initial state).
+    pub step: usize,
+    /// Time, s.
+    pub t_s: f64,
+    /// Train reference position, m.
+    pub position_m: f64,
+    /// Train speed, m/s.
+    pub speed_mps: f64,
+    /// Modal displacement, velocity and acceleration.
+    pub q: &'a [f64],
+    /// Modal velocity.
+    pub qd: &'a [f64],
+    /// Modal acceleration.
+    pub qdd: &'a [f64],
+    /// All car DOFs stacked (car k at `car_offsets[k]..`).
+    pub x: &'a [f64],
+    /// Car velocities (stacked).
+    pub xd: &'a [f64],
+    /// Car accelerations (stacked).
+    pub xdd: &'a [f64],
+    /// Start of each car's DOFs in the stacked vectors (len = cars + 1).
+    pub car_offsets: &'a [usize],
+    /// Tyre force of every contact, N (compression positive; negative =
+    /// tension, i.e. the tyre would lift off).
+    pub contact_force_n: &'a [f64],
+    /// Whether each contact is on the bridge.
+    pub on_bridge: &'a [bool],
+}
+
+/// The time stepper.
+pub struct CoupledStepper<'a> {
+    pub(super) sys: CoupledSystem<'a>,
+    coef: NewmarkCoefficients,
+    pub(super) alpha: f64,
+    pub(super) nm: usize,
+    pub(super) nv: usize,
+    /// Start of each car's DOFs in the stacked vectors (len = cars + 1).
+    pub(super) car_offsets: Vec<usize>,
+    pub(super) cars: Vec<Car>,
+    pub(super) contacts: Contacts,
+    solver: StepSolve,
+    step: usize,
+    // State.
+    pub(super) q: Vec<f64>,
+    pub(super) qd: Vec<f64>,
+    qdd: Vec<f64>,
+    pub(super) x: Vec<f64>,
+    pub(super) xd: Vec<f64>,
+    xdd: Vec<f64>,
+    /// Tyre forces in the caller's order.
+    pub(super) force_user: Vec<f64>,
+    /// α(K₀u₀ + C₀v₀ − F₀) of the previous step (HHT only).
+    pub(super) g_prev: Vec<f64>,
+    // Work arrays.
+    rhs: Vec<f64>,
+    pub(super) pred_a: Vec<f64>,
+    pub(super) pred_v: Vec<f64>,
+    fint: Vec<f64>,
+    /// Unilateral tyres: which cars need their blocks rebuilt, and the
+    /// state saved before a step.
+    car_dirty: Vec<bool>,
+    saved: Vec<f64>,
+}
+
+impl<'a> CoupledStepper<'a> {
+    /// Prepares the stepper: checks dimensions, factors the constant car
+    /// blocks and sets the initial state (step 0).
+    pub fn new(sys: CoupledSystem<'a>) -> Result<Self, SimError> {
+        let car_offsets = sys.car_offsets()?;
+        let nm = sys.modal.omega.len();
+        let nv = *car_offsets.last().unwrap_or(&0);
+        let coef = sys.scheme.coefficients(sys.dt_s);
+        let alpha = coef.alpha;
+        let contacts = Contacts::new(&sys, &coef);
+        let mut cars = Vec::with_capacity(sys.cars.len());
+        let mut first = 0;
+        for (k, car) in sys.cars.iter().enumerate() {
+            let n = car.mass.nrows();
+            let nc = contacts.tyres[first..]
+                .iter()
+                .take_while(|t| t.car == k)
+                .count();
+            cars.push(Car {
+                offset: car_offsets[k],
+                n,
+                first,
+                nc,
+                mass: col_major(&car.mass),
+                damping: col_major(&car.damping),
+                stiffness: col_major(&car.stiffness),
+            });
+            first += nc;
+        }
+        let solver = StepSolve::new(&sys, &coef, &cars, &contacts)?;
+        let nc = contacts.tyres.len();
+        let ntot = nm + nv;
+        let mut st = CoupledStepper {
+            coef,
+            alpha,
+            nm,
+            nv,
+            car_offsets,
+            cars,
+            contacts,
+            solver,
+            step: 0,
+            q: vec![0.0; nm],
+            qd: vec![0.0; nm],
+            qdd: vec![0.0; nm],
+            x: vec![0.0; nv],
+            xd: vec![0.0; nv],
+            xdd: vec![0.0; nv],
+            force_user: vec![0.0; nc],
+            g_prev: vec![0.0; ntot],
+            rhs: vec![0.0; ntot],
+            pred_a: vec![0.0; ntot],
+            pred_v: vec![0.0; ntot],
+            fint: vec![0.0; ntot],
+            car_dirty: vec![false; sys.cars.len()],
+            saved: if sys.unilateral {
+                vec![0.0; 3 * ntot + ntot]
+            } else {
+                Vec::new()
+            },
+            sys,
+        };
+        st.initialize()?;
+        Ok(st)
+    }
+
+    /// Sets the initial state and consistent initial accelerations.
+    fn initialize(&mut self) -> Result<(), SimError> {
+        let nm = self.nm;
+        if let Some(h) = &self.sys.prescribed_bridge {
+            let need = self.sys.position_m.len() * nm;
+            if h.q.len() != need || h.qd.len() != need || h.qdd.len() != need {
+                return Err(SimError::Setup(
+                    "the prescribed bridge history does not match the steps and modes".into(),
+                ));
+            }
+        }
+        if let Some(q0) = &self.sys.initial_q {
+            if q0.len() != nm {
+                return Err(SimError::Setup("initial_q has the wrong length".into()));
+            }
+            self.q.copy_from_slice(q0);
+        }
+        match &self.sys.initial_cars {
+            Some(states) => {
+                if states.len() != self.cars.len() {
+                    return Err(SimError::Setup("initial_cars has the wrong length".into()));
+                }
+                for (k, s) in states.iter().enumerate() {
+                    let (o, n) = (self.cars[k].offset, self.cars[k].n);
+                    if s.len() != n {
+                        return Err(SimError::Setup(format!(
+                            "initial state of car {k} has the wrong length"
+                        )));
+                    }
+                    self.x[o..o + n].copy_from_slice(s.as_slice());
+                }
+            }
+            None => {
+                // Static equilibrium on a smooth rigid track:
+                // (K_k + Σ k_c g gᵀ) x = load + Σ P_c g_c.
+                for (k, car) in self.sys.cars.iter().enumerate() {
+                    let n = car.mass.nrows();
+                    let mut kt = car.stiffness.clone();
+                    let mut f = car.load.clone();
+                    let cs = &self.cars[k];
+                    for t in &self.contacts.tyres[cs.first..cs.first + cs.nc] {
+                        let (gd, gv) = self.contacts.g(t);
+                        let g = dense_g(gd, gv, n);
+                        kt += &g * g.transpose() * t.k;
+                        f += g * t.preload;
+                    }
+                    let xs = kt.lu().solve(&f).ok_or_else(|| {
+                        SimError::Setup(format!(
+                            "car {k} has no static equilibrium on a rigid track (its stiffness is singular: a DOF is unrestrained)"
+                        ))
+                    })?;
+                    let o = self.cars[k].offset;
+                    self.x[o..o + n].copy_from_slice(xs.as_slice());
+                }
+            }
+        }
+        // Consistent accelerations: M a₀ = F₀ − K₀u₀ − C₀v₀.
+        self.contacts.update(&self.sys, 0);
+        let ntot = nm + self.nv;
+        let mut f = vec![0.0; ntot];
+        self.external_forces(&mut f);
+        let mut fint = vec![0.0; ntot];
+        self.internal_forces(0, false, &mut fint);
+        for i in 0..nm {
+            self.qdd[i] = f[i] - fint[i];
+        }
+        if let Some(h) = &self.sys.prescribed_bridge {
+            self.q.copy_from_slice(&h.q[..nm]);
+            self.qd.copy_from_slice(&h.qd[..nm]);
+            self.qdd.copy_from_slice(&h.qdd[..nm]);
+        }
+        for (k, car) in self.sys.cars.iter().enumerate() {
+            let o = self.cars[k].offset;
+            let n = self.cars[k].n;
+            let rhs = DVector::from_iterator(n, (0..n).map(|j| f[nm + o + j] - fint[nm + o + j]));
+            let a = car.mass.clone().lu().solve(&rhs).ok_or_else(|| {
+                SimError::Setup(format!("the mass matrix of car {k} is singular"))
+            })?;
+            self.xdd[o..o + n].copy_from_slice(a.as_slice());
+        }
+        if self.alpha != 0.0 {
+            for i in 0..ntot {
+                self.g_prev[i] = self.alpha * (fint[i] - f[i]);
+            }
+        }
+        self.contact_forces(0);
+        self.check(0)
+    }
+
+    fn check(&self, n: usize) -> Result<(), SimError> {
+        let t = n as f64 * self.sys.dt_s;
+        let bound = self.sys.divergence_bound;
+        let bad = |what: &str, i: usize, v: f64| SimError::Diverged {
+            t_s: t,
+            step: n,
+            what: format!("{what}[{i}]"),
+            value: v,
+        };
+        for (i, &v) in self.q.iter().enumerate() {
+            if !v.is_finite() || v.abs() > bound {
+                return Err(bad("modal displacement", i, v));
+            }
+        }
+        for (i, &v) in self.x.iter().enumerate() {
+            if !v.is_finite() || v.abs() > bound {
+                return Err(bad("vehicle DOF", i, v));
+            }
+        }
+        for (i, &v) in self.qdd.iter().chain(self.xdd.iter()).enumerate() {
+            if !v.is_finite() {
+                return Err(bad("acceleration", i, v));
+            }
+        }
+        Ok(())
+    }
+
+    /// Number of steps the histories allow (N; steps 1..=N can be taken).
+    pub fn n_steps(&self) -> usize {
+        self.sys.position_m.len() - 1
+    }
+
+    /// Index of the current step.
+    pub fn step_index(&self) -> usize {
+        self.step
+    }
+
+    /// Advances one step. Fails on divergence or a singular step matrix.
+    ///
+    /// With unilateral tyres, the step is repeated with the tyres whose
+    /// force came out tensile released and those of released tyres that
+    /// came out compressive back in contact, until the set no longer
+    /// changes (at most [`MAX_ACTIVE_SET_PASSES`] passes).
+    pub fn step(&mut self) -> Result<(), SimError> {
+        if !self.sys.unilateral {
+            return self.step_once();
+        }
+        self.save_state();
+        for pass in 0..MAX_ACTIVE_SET_PASSES {
+            self.step_once()?;
+            // force_user holds every tyre's force as if it were in contact.
+            let changed = self
+                .contacts
+                .update_active_set(&self.force_user, &mut self.car_dirty);
+            if !changed || pass + 1 == MAX_ACTIVE_SET_PASSES {
+                break;
+            }
+            self.restore_state();
+            self.rebuild_dirty_cars()?;
+        }
+        self.contacts.release_inactive(&mut self.force_user);
+        // A set changed on the last pass is taken into the next step.
+        self.rebuild_dirty_cars()
+    }
+
+    fn save_state(&mut self) {
+        let (nm, nv) = (self.nm, self.nv);
+        let mut o = 0;
+        for src in [&self.q, &self.qd, &self.qdd] {
+            self.saved[o..o + nm].copy_from_slice(src);
+            o += nm;
+        }
+        for src in [&self.x, &self.xd, &self.xdd] {
+            self.saved[o..o + nv].copy_from_slice(src);
+            o += nv;
+        }
+        self.saved[o..o + nm + nv].copy_from_slice(&self.g_prev);
+    }
+
+    fn restore_state(&mut self) {
+        let (nm, nv) = (self.nm, self.nv);
+        let mut o = 0;
+        for dst in [&mut self.q, &mut self.qd, &mut self.qdd] {
+            dst.copy_from_slice(&self.saved[o..o + nm]);
+            o += nm;
+        }
+        for dst in [&mut self.x, &mut self.xd, &mut self.xdd] {
+            dst.copy_from_slice(&self.saved[o..o + nv]);
+            o += nv;
+        }
+        self.g_prev.copy_from_slice(&self.saved[o..o + nm + nv]);
+        self.step -= 1;
+    }
+
+    /// Rebuilds the constant blocks of the cars whose contact set changed
+    /// (allocates; only when a tyre lifts off or touches down).
+    fn rebuild_dirty_cars(&mut self) -> Result<(), SimError> {
+        for k in 0..self.cars.len() {
+            if !std::mem::take(&mut self.car_dirty[k]) {
+                continue;
+            }
+            self.solver.rebuild_car(
+                k,
+                &self.sys.cars[k],
+                &self.coef,
+                &self.cars[k],
+                &self.contacts,
+            )?;
+        }
+        Ok(())
+    }
+
+    fn step_once(&mut self) -> Result<(), SimError> {
+        let n1 = self.step + 1;
+        if n1 >= self.sys.position_m.len() {
+            return Err(SimError::Setup(
+                "no more steps in the position history".into(),
+            ));
+        }
+        let nm = self.nm;
+        let nv = self.nv;
+        let ntot = nm + nv;
+        let c = self.coef;
+        let fa = 1.0 + self.alpha;
+        let v = self.sys.speed_mps[n1];
+        self.contacts.update(&self.sys, n1);
+
+        // Predictors: a₁ = c₀Δu + ã, v₁ = c₁Δu + ṽ.
+        for i in 0..nm {
+            self.pred_a[i] = -(c.c2 * self.qd[i] + c.c3 * self.qdd[i]);
+            self.pred_v[i] = -(c.c4 * self.qd[i] + c.c5 * self.qdd[i]);
+        }
+        for i in 0..nv {
+            self.pred_a[nm + i] = -(c.c2 * self.xd[i] + c.c3 * self.xdd[i]);
+            self.pred_v[nm + i] = -(c.c4 * self.xd[i] + c.c5 * self.xdd[i]);
+        }
+        // R = (1+α)(F₁ − K₁u₀ − C₁ṽ) − M ã + α(K₀u₀ + C₀v₀ − F₀).
+        let mut rhs = std::mem::take(&mut self.rhs);
+        let mut fint = std::mem::take(&mut self.fint);
+        self.effective_load(n1, &mut rhs, &mut fint);
+        if !self
+            .solver
+            .solve(&mut rhs, &self.cars, &self.contacts, v, fa)
+        {
+            self.rhs = rhs;
+            self.fint = fint;
+            return Err(SimError::Singular {
+                t_s: n1 as f64 * self.sys.dt_s,
+            });
+        }
+        // Newmark update.
+        for i in 0..nm {
+            let du = rhs[i];
+            self.q[i] += du;
+            self.qdd[i] = c.c0 * du + self.pred_a[i];
+            self.qd[i] = c.c1 * du + self.pred_v[i];
+        }
+        for i in 0..nv {
+            let du = rhs[nm + i];
+            self.x[i] += du;
+            self.xdd[i] = c.c0 * du + self.pred_a[nm + i];
+            self.xd[i] = c.c1 * du + self.pred_v[nm + i];
+        }
+        if let Some(h) = &self.sys.prescribed_bridge {
+            self.q.copy_from_slice(&h.q[n1 * nm..(n1 + 1) * nm]);
+            self.qd.copy_from_slice(&h.qd[n1 * nm..(n1 + 1) * nm]);
+            self.qdd.copy_from_slice(&h.qdd[n1 * nm..(n1 + 1) * nm]);
+        }
+        if self.alpha != 0.0 {
+            self.external_forces(&mut rhs);
+            self.internal_forces(n1, false, &mut fint);
+            for i in 0..ntot {
+                self.g_prev[i] = self.alpha * (fint[i] - rhs[i]);
+            }
+        }
+        self.rhs = rhs;
+        self.fint = fint;
+        self.step = n1;
+        self.contact_forces(n1);
+        self.check(n1)
+    }
+
+    /// The current state.
+    pub fn view(&self) -> StepView<'_> {
+        let n = self.step;
+        StepView {
+            step: n,
+            t_s: n as f64 * self.sys.dt_s,
+            position_m: self.sys.position_m[n],
+            speed_mps: self.sys.speed_mps[n],
+            q: &self.q,
+            qd: &self.qd,
+            qdd: &self.qdd,
+            x: &self.x,
+            xd: &self.xd,
+            xdd: &self.xdd,
+            car_offsets: &self.car_offsets,
+            contact_force_n: &self.force_user,
+            on_bridge: &self.contacts.on_user,
+        }
+    }
+
+    /// The system being integrated.
+    pub fn system(&self) -> &CoupledSystem<'a> {
+        &self.sys
+    }
+
+    /// Runs all remaining steps, calling `observe` after each (and once for
+    /// the initial state).
+    pub fn run(&mut self, mut observe: impl FnMut(&StepView<'_>)) -> Result<(), SimError> {
+        if self.step == 0 {
+            observe(&self.view());
+        }
+        while self.step < self.n_steps() {
+            self.step()?;
+            observe(&self.view());
+        }
+        Ok(())
+    }
+}
