@@ -273,3 +273,146 @@ fn fade(x: f64, start: f64, len: f64) -> (f64, f64) {
         (0.5 - 0.5 * (pi * u).cos(), 0.5 * pi / len * (pi * u).sin())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::assert_close;
+    use super::super::stepper::CoupledStepper;
+    use super::super::system::{CarBlock, ContactSpec, ModalBlock};
+    use super::*;
+    use crate::coupling::{FnSurface, Smooth, TrackModes};
+    use nalgebra::{DMatrix, DVector};
+
+    #[test]
+    fn a_unilateral_tyre_releases_a_bouncing_mass_as_the_hand_calculation() {
+        // Reference: hand calculation. A mass m on a tyre k (rigid track,
+        // 1 DOF, g = 1) released from rest at 3× its static compression
+        // oscillates about x_s = −mg/k with amplitude A = 2mg/k until the
+        // tyre force −k x vanishes at x = 0, i.e. cos ωt = −½:
+        // t_off = 2π/(3ω), upward speed v_off = Aω sin(2π/3). It then flies
+        // ballistically (tyre force 0, ẍ = −g) to the apex v_off²/2g and
+        // lands at t_off + 2 v_off/g. Newmark with Δt = T/4000 (period
+        // error ~(ωΔt)²/12 = 2e-7) must give: the instants within 2 Δt (the
+        // active set switches at step boundaries; measured 0.7 and 0.4 Δt),
+        // the apex within 1e-5 relative (measured 5e-7), ẍ = −g to 1e-12
+        // relative in flight, force 0 off the surface and never tensile.
+        let (m, k, g) = (1000.0f64, 1e6, 9.81);
+        let om = (k / m).sqrt();
+        let dt = 2.0 * std::f64::consts::PI / om / 4000.0;
+        let amp = 2.0 * m * g / k;
+        let t_off = 2.0 * std::f64::consts::PI / (3.0 * om);
+        let v_off = amp * om * (2.0 * std::f64::consts::PI / 3.0).sin();
+        let t_land = t_off + 2.0 * v_off / g;
+        let apex = v_off * v_off / (2.0 * g);
+        let n = ((t_land + 0.02) / dt) as usize;
+        let shapes = TrackModes::new(0, vec![]).unwrap();
+        let sys = CoupledSystem {
+            cars: vec![CarBlock {
+                mass: DMatrix::from_element(1, 1, m),
+                damping: DMatrix::zeros(1, 1),
+                stiffness: DMatrix::zeros(1, 1),
+                load: DVector::from_element(1, -m * g),
+            }],
+            contacts: vec![ContactSpec {
+                car: 0,
+                g: vec![(0, 1.0)],
+                stiffness_n_per_m: k,
+                damping_n_s_per_m: 0.0,
+                preload_n: 0.0,
+                beam: 0,
+                offset_m: 0.0,
+                point: SectionPoint::VERTICAL,
+                path: TrackPath::RunningLeft,
+            }],
+            initial_cars: Some(vec![DVector::from_element(1, -3.0 * m * g / k)]),
+            unilateral: true,
+            ..CoupledSystem::new(
+                ModalBlock {
+                    omega: vec![],
+                    zeta: vec![],
+                },
+                &shapes,
+                &Smooth,
+                vec![0.0; n + 1],
+                vec![0.0; n + 1],
+                dt,
+            )
+        };
+        let mut st = CoupledStepper::new(sys).unwrap();
+        let (mut lift, mut land, mut top) = (None, None, f64::NEG_INFINITY);
+        st.run(|view| {
+            let f = view.contact_force_n[0];
+            assert!(f >= 0.0, "tensile tyre force {f} at t = {}", view.t_s);
+            if lift.is_none() && f == 0.0 {
+                lift = Some(view.t_s);
+            }
+            if lift.is_some() && land.is_none() {
+                if f > 0.0 {
+                    land = Some(view.t_s);
+                } else {
+                    assert_close("ẍ in flight", view.xdd[0], -g, 1e-12, 0.0);
+                    top = top.max(view.x[0]);
+                }
+            }
+        })
+        .unwrap();
+        let (lift, land) = (lift.unwrap(), land.unwrap());
+        assert!(
+            (lift - t_off).abs() <= 2.0 * dt,
+            "lift-off at {lift} s, hand {t_off} s"
+        );
+        assert!(
+            (land - t_land).abs() <= 2.0 * dt,
+            "touch-down at {land} s, hand {t_land} s"
+        );
+        assert_close("apex", top, apex, 1e-5, 0.0);
+    }
+
+    #[test]
+    fn the_patch_surface_is_the_exact_patch_mean_of_a_quintic() {
+        // Reference: for r = x⁵ the patch mean over [x − h, x + h] is
+        // ((x+h)⁶ − (x−h)⁶)/(12h), which 3-point Gauss–Legendre integrates
+        // exactly, and its slope ((x+h)⁵ − (x−h)⁵)/(2h). Tolerance 1e-12
+        // relative. A point contact (h = 0) reads r and r′ themselves.
+        let surface = FnSurface(|_: TrackPath, x: f64| (x.powi(5), 5.0 * x.powi(4)));
+        for &(x, h) in &[(1.3, 0.1), (-0.7, 0.25), (2.0, 1.0)] {
+            let (r, dr) = patch_surface(&surface, TrackPath::RunningLeft, x, h);
+            let (a, b): (f64, f64) = (x + h, x - h);
+            assert_close(
+                "patch mean",
+                r,
+                (a.powi(6) - b.powi(6)) / (12.0 * h),
+                1e-12,
+                0.0,
+            );
+            assert_close(
+                "patch slope",
+                dr,
+                (a.powi(5) - b.powi(5)) / (2.0 * h),
+                1e-12,
+                0.0,
+            );
+        }
+        assert_eq!(
+            patch_surface(&surface, TrackPath::GuideLeft, 1.3, 0.0),
+            (1.3f64.powi(5), 5.0 * 1.3f64.powi(4))
+        );
+    }
+
+    #[test]
+    fn the_fade_in_is_a_half_cosine_and_its_derivative() {
+        // Reference: ½ − ½ cos(π(x − x₀)/L) on [x₀, x₀ + L], 0 before, 1
+        // after; its slope against a central difference (h = 1e-6 m,
+        // error ~h² f‴ = 1e-12 relative, tolerance 1e-8).
+        let (x0, len) = (3.0, 4.0);
+        assert_eq!(fade(2.0, x0, len), (0.0, 0.0));
+        assert_eq!(fade(7.5, x0, len), (1.0, 0.0));
+        assert_eq!(fade(-1.0, x0, 0.0), (1.0, 0.0));
+        assert_close("mid-fade value", fade(5.0, x0, len).0, 0.5, 1e-15, 0.0);
+        for &x in &[3.3, 5.0, 6.1] {
+            let h = 1e-6;
+            let slope = (fade(x + h, x0, len).0 - fade(x - h, x0, len).0) / (2.0 * h);
+            assert_close("fade slope", fade(x, x0, len).1, slope, 1e-8, 0.0);
+        }
+    }
+}

@@ -484,3 +484,180 @@ impl StepSolve {
         true
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{banded_car, sine_modes, tyre};
+    use super::super::stepper::CoupledStepper;
+    use super::super::system::{CoupledSystem, Elimination, ModalBlock};
+    use super::*;
+    use crate::coupling::{SectionPoint, Smooth, TrackModes};
+    use crate::integrate::scheme::Scheme;
+    use faer::linalg::solvers::Solve;
+
+    /// Three cars (4, 3 and 5 DOFs) over a 30 m beam with 5 modes at
+    /// s = 20 m: the first car's tyres on the bridge, the second's partly
+    /// (one ahead of the beam end), the third's all behind its start.
+    fn system<'a>(
+        shapes: &'a TrackModes,
+        scheme: Scheme,
+        elimination: Elimination,
+    ) -> CoupledSystem<'a> {
+        let lateral = SectionPoint {
+            lever_y_m: 0.4,
+            lever_z_m: 0.5,
+            normal_y: 1.0,
+            normal_z: 0.0,
+        };
+        let eccentric = SectionPoint {
+            lever_y_m: -0.3,
+            ..SectionPoint::VERTICAL
+        };
+        let v = SectionPoint::VERTICAL;
+        let mut contacts = vec![
+            // Listed out of car order: the stepper groups them by car.
+            tyre(1, -12.0, &[(0, 1.0), (2, 0.2)], v),
+            tyre(0, -2.0, &[(0, 1.0), (1, 0.5)], v),
+            tyre(0, -2.5, &[(0, 1.0), (1, -0.5)], eccentric),
+            tyre(2, -40.0, &[(0, 1.0)], v),
+            tyre(1, -13.0, &[(1, 1.0)], lateral),
+            tyre(0, -6.0, &[(2, 1.0), (3, 0.3)], lateral),
+            tyre(2, -41.0, &[(1, 1.0), (4, 0.5)], lateral),
+            tyre(1, 15.0, &[(0, 0.5), (1, 0.5)], v),
+            tyre(0, -6.5, &[(2, 0.8)], v),
+            tyre(2, -42.0, &[(2, 1.0), (3, 1.0)], v),
+        ];
+        for (i, c) in contacts.iter_mut().enumerate() {
+            c.stiffness_n_per_m *= 1.0 + 0.1 * i as f64;
+            c.damping_n_s_per_m *= 1.0 + 0.05 * i as f64;
+        }
+        CoupledSystem {
+            cars: vec![banded_car(4), banded_car(3), banded_car(5)],
+            contacts,
+            scheme,
+            elimination,
+            unilateral: true,
+            ..CoupledSystem::new(
+                ModalBlock {
+                    omega: (1..=5).map(|i| 25.0 * (i * i) as f64).collect(),
+                    zeta: vec![0.02; 5],
+                },
+                shapes,
+                &Smooth,
+                vec![20.0; 2],
+                vec![15.0; 2],
+                1e-3,
+            )
+        }
+    }
+
+    /// K̂ = c₀M + (1+α)(c₁C + K) of the full coupled system, assembled from
+    /// the contact law: with j_c = [ψ_c; −g_c] and j′_c = [ψ′_c; 0], the
+    /// compression is Δ = j_cᵀu and its rate j_cᵀu̇ + v j′_cᵀu, and the tyre
+    /// force (k Δ + c Δ̇) acts along −j_c, so each active tyre adds
+    /// k j jᵀ + c v j j′ᵀ to K and c j jᵀ to C.
+    fn dense_step_matrix(st: &CoupledStepper<'_>, v: f64) -> Mat<f64> {
+        let sys = &st.sys;
+        let (nm, nt) = (st.nm, st.nm + st.nv);
+        let (mut m, mut c, mut k) = (Mat::zeros(nt, nt), Mat::zeros(nt, nt), Mat::zeros(nt, nt));
+        for i in 0..nm {
+            let om = sys.modal.omega[i];
+            m[(i, i)] = 1.0;
+            c[(i, i)] = 2.0 * sys.modal.zeta[i] * om;
+            k[(i, i)] = om * om;
+        }
+        for (car, &o) in sys.cars.iter().zip(&st.car_offsets) {
+            for a in 0..car.mass.nrows() {
+                for b in 0..car.mass.nrows() {
+                    m[(nm + o + a, nm + o + b)] = car.mass[(a, b)];
+                    c[(nm + o + a, nm + o + b)] = car.damping[(a, b)];
+                    k[(nm + o + a, nm + o + b)] = car.stiffness[(a, b)];
+                }
+            }
+        }
+        let ct = &st.contacts;
+        for (i, t) in ct.tyres.iter().enumerate() {
+            if !ct.active[i] {
+                continue;
+            }
+            let spec = &sys.contacts[t.user];
+            let (mut j, mut jd) = (vec![0.0; nt], vec![0.0; nt]);
+            if ct.on[i] {
+                j[..nm].copy_from_slice(ct.psi.col_as_slice(i));
+                jd[..nm].copy_from_slice(ct.dpsi.col_as_slice(i));
+            }
+            for &(d, w) in &spec.g {
+                j[nm + st.car_offsets[spec.car] + d] -= w;
+            }
+            let (kc, cc) = (spec.stiffness_n_per_m, spec.damping_n_s_per_m);
+            for a in 0..nt {
+                for b in 0..nt {
+                    k[(a, b)] += kc * j[a] * j[b] + cc * v * j[a] * jd[b];
+                    c[(a, b)] += cc * j[a] * j[b];
+                }
+            }
+        }
+        let co = &st.coef;
+        let fa = 1.0 + co.alpha;
+        Mat::from_fn(nt, nt, |a, b| {
+            co.c0 * m[(a, b)] + fa * (co.c1 * c[(a, b)] + k[(a, b)])
+        })
+    }
+
+    #[test]
+    fn schur_and_woodbury_solve_the_dense_coupled_step_matrix() {
+        // Reference: K̂ Δu = R solved densely (faer full-pivoting LU) with
+        // K̂ assembled from the contact law, for Newmark and HHT-α, both
+        // eliminations, all tyres in contact and two lifted off (their cars'
+        // blocks rebuilt). Tolerance: 1e-12 of the largest |Δu| of each
+        // block (modes, cars); measured 5e-15 (round-off).
+        let shapes = sine_modes(5, 30.0);
+        let v = 15.0;
+        for scheme in [Scheme::average_acceleration(), Scheme::Hht { alpha: -0.1 }] {
+            for elimination in [Elimination::Modes, Elimination::Contacts] {
+                for lifted in [&[][..], &[1, 5][..]] {
+                    let mut st = CoupledStepper::new(system(&shapes, scheme, elimination)).unwrap();
+                    assert_eq!(st.solver.woodbury, elimination == Elimination::Contacts);
+                    st.contacts.update(&st.sys, 1);
+                    let on = st.contacts.on.iter().filter(|&&o| o).count();
+                    assert_eq!(on, 6, "tyres on the bridge: {:?}", st.contacts.on);
+                    for &i in lifted {
+                        st.contacts.active[i] = false;
+                        let k = st.contacts.tyres[i].car;
+                        st.solver
+                            .rebuild_car(k, &st.sys.cars[k], &st.coef, &st.cars[k], &st.contacts)
+                            .unwrap();
+                    }
+                    let nt = st.nm + st.nv;
+                    let r: Vec<f64> = (0..nt)
+                        .map(|i| (1.7 * i as f64 + 0.3).sin() * 1e3)
+                        .collect();
+                    let mut du = r.clone();
+                    let fa = 1.0 + st.coef.alpha;
+                    assert!(st.solver.solve(&mut du, &st.cars, &st.contacts, v, fa));
+                    let reference = dense_step_matrix(&st, v).full_piv_lu().solve(Mat::from_fn(
+                        nt,
+                        1,
+                        |i, _| r[i],
+                    ));
+                    for (block, range) in [("modes", 0..st.nm), ("cars", st.nm..nt)] {
+                        let scale = range
+                            .clone()
+                            .map(|i| reference[(i, 0)].abs())
+                            .fold(0.0, f64::max);
+                        for i in range {
+                            let err = (du[i] - reference[(i, 0)]).abs();
+                            assert!(
+                                err <= 1e-12 * scale,
+                                "{scheme:?} {elimination:?} lifted {lifted:?}, {block} {i}: {} vs {} ({:e})",
+                                du[i],
+                                reference[(i, 0)],
+                                err / scale
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -40,6 +40,8 @@
 //! [`stepper`] the time stepper with its observer view.
 
 mod contact;
+#[cfg(test)]
+mod fixtures;
 mod forces;
 mod linear;
 mod stepper;

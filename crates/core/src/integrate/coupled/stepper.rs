@@ -45,7 +45,7 @@ pub struct StepView<'a> {
 /// The time stepper.
 pub struct CoupledStepper<'a> {
     pub(super) sys: CoupledSystem<'a>,
-    coef: NewmarkCoefficients,
+    pub(super) coef: NewmarkCoefficients,
     pub(super) alpha: f64,
     pub(super) nm: usize,
     pub(super) nv: usize,
@@ -53,7 +53,7 @@ pub struct CoupledStepper<'a> {
     pub(super) car_offsets: Vec<usize>,
     pub(super) cars: Vec<Car>,
     pub(super) contacts: Contacts,
-    solver: StepSolve,
+    pub(super) solver: StepSolve,
     step: usize,
     // State.
     pub(super) q: Vec<f64>,
@@ -450,5 +450,105 @@ impl<'a> CoupledStepper<'a> {
             observe(&self.view());
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{assert_close, linear_modes};
+    use super::super::system::{CarBlock, ModalBlock};
+    use super::*;
+    use crate::coupling::Smooth;
+    use crate::integrate::scheme::Scheme;
+    use nalgebra::DMatrix;
+
+    /// One step of m ü + c u̇ + k u = f (constant f) from (u₀, v₀, a₀) by
+    /// the scheme's definitions: u₁ = u₀ + Δt v₀ + Δt²((½ − β)a₀ + βa₁),
+    /// v₁ = v₀ + Δt((1 − γ)a₀ + γa₁) and the HHT-α balance
+    /// m a₁ + (1+α)(c v₁ + k u₁) − α(c v₀ + k u₀) = f, solved for a₁.
+    fn closed_form_step(
+        (m, c, k, f): (f64, f64, f64, f64),
+        (u0, v0, a0): (f64, f64, f64),
+        scheme: Scheme,
+        dt: f64,
+    ) -> (f64, f64, f64) {
+        let (beta, gamma) = scheme.beta_gamma();
+        let alpha = scheme.alpha();
+        let u_pred = u0 + dt * v0 + dt * dt * (0.5 - beta) * a0;
+        let v_pred = v0 + dt * (1.0 - gamma) * a0;
+        let a1 = (f + alpha * (c * v0 + k * u0) - (1.0 + alpha) * (c * v_pred + k * u_pred))
+            / (m + (1.0 + alpha) * (c * gamma * dt + k * beta * dt * dt));
+        (u_pred + beta * dt * dt * a1, v_pred + gamma * dt * a1, a1)
+    }
+
+    #[test]
+    fn steps_are_newmarks_closed_form_update_of_an_sdof() {
+        // Reference: the closed-form Newmark / HHT-α step above, for a
+        // bridge mode (m = 1, c = 2ξω, k = ω², no load) and a one-DOF car
+        // (m = 800 kg, c = 900 N·s/m, k = 5e5 N/m under a 7848 N weight),
+        // uncoupled (no tyres), two steps from a displaced rest (consistent
+        // a₀), for average acceleration, linear acceleration and HHT-α.
+        // Tolerance 1e-12 relative (the same arithmetic in another order;
+        // measured 2e-15).
+        let shapes = linear_modes(10.0, &[(1.0, 0.0)]);
+        let (om, zeta, dt) = (20.0, 0.05, 0.01);
+        let car = (800.0, 900.0, 5e5, -7848.0);
+        let mode = (1.0, 2.0 * zeta * om, om * om, 0.0);
+        for scheme in [
+            Scheme::average_acceleration(),
+            Scheme::Newmark {
+                beta: 1.0 / 6.0,
+                gamma: 0.5,
+            },
+            Scheme::Hht { alpha: -0.2 },
+        ] {
+            let sys = CoupledSystem {
+                cars: vec![CarBlock {
+                    mass: DMatrix::from_element(1, 1, car.0),
+                    damping: DMatrix::from_element(1, 1, car.1),
+                    stiffness: DMatrix::from_element(1, 1, car.2),
+                    load: DVector::from_element(1, car.3),
+                }],
+                scheme,
+                initial_q: Some(vec![0.01]),
+                initial_cars: Some(vec![DVector::from_element(1, 0.02)]),
+                ..CoupledSystem::new(
+                    ModalBlock {
+                        omega: vec![om],
+                        zeta: vec![zeta],
+                    },
+                    &shapes,
+                    &Smooth,
+                    vec![0.0; 3],
+                    vec![0.0; 3],
+                    dt,
+                )
+            };
+            let mut st = CoupledStepper::new(sys).unwrap();
+            let mut q = (0.01, 0.0, -om * om * 0.01);
+            let mut x = (0.02, 0.0, (car.3 - car.2 * 0.02) / car.0);
+            for step in 1..=2 {
+                st.step().unwrap();
+                q = closed_form_step(mode, q, scheme, dt);
+                x = closed_form_step(car, x, scheme, dt);
+                let view = st.view();
+                for (what, got, want) in [
+                    ("q", view.q[0], q.0),
+                    ("q̇", view.qd[0], q.1),
+                    ("q̈", view.qdd[0], q.2),
+                    ("x", view.x[0], x.0),
+                    ("ẋ", view.xd[0], x.1),
+                    ("ẍ", view.xdd[0], x.2),
+                ] {
+                    assert_close(
+                        &format!("{scheme:?} step {step}: {what}"),
+                        got,
+                        want,
+                        1e-12,
+                        0.0,
+                    );
+                }
+            }
+        }
     }
 }

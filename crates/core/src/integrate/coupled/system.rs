@@ -253,3 +253,62 @@ pub(super) struct Car {
     pub(super) damping: Vec<f64>,
     pub(super) stiffness: Vec<f64>,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures::{banded_car, linear_modes, tyre};
+    use super::*;
+    use crate::coupling::Smooth;
+
+    #[test]
+    fn inconsistent_systems_are_refused_with_the_reason() {
+        // Reference: the car offsets are the running sums of the car sizes;
+        // every inconsistency is a setup error naming it.
+        let shapes = linear_modes(10.0, &[(1.0, 0.0), (0.0, 0.1)]);
+        let base = || CoupledSystem {
+            cars: vec![banded_car(2), banded_car(3)],
+            contacts: vec![tyre(1, 0.0, &[(2, 1.0)], SectionPoint::VERTICAL)],
+            ..CoupledSystem::new(
+                ModalBlock {
+                    omega: vec![10.0, 20.0],
+                    zeta: vec![0.02; 2],
+                },
+                &shapes,
+                &Smooth,
+                vec![0.0; 4],
+                vec![1.0; 4],
+                0.01,
+            )
+        };
+        assert_eq!(base().car_offsets().unwrap(), vec![0, 2, 5]);
+        let refused = |sys: CoupledSystem<'_>, reason: &str| match sys.car_offsets() {
+            Err(SimError::Setup(msg)) => assert!(msg.contains(reason), "{msg}"),
+            other => panic!("expected a setup error about {reason}, got {other:?}"),
+        };
+        let mut s = base();
+        s.modal.zeta.pop();
+        refused(s, "number of modes");
+        let mut s = base();
+        s.speed_mps.pop();
+        refused(s, "equal, non-zero length");
+        refused(
+            CoupledSystem {
+                dt_s: 0.0,
+                ..base()
+            },
+            "not positive",
+        );
+        let mut s = base();
+        s.cars[1].load = DVector::zeros(2);
+        refused(s, "car block dimensions");
+        let mut s = base();
+        s.contacts[0].car = 2;
+        refused(s, "missing car");
+        let mut s = base();
+        s.contacts[0].g = vec![(3, 1.0)];
+        refused(s, "missing DOF");
+        let mut s = base();
+        s.contacts[0].beam = 1;
+        refused(s, "missing beam");
+    }
+}
