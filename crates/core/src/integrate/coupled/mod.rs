@@ -21,9 +21,9 @@
 //!
 //! - per car, V_k = c₀M_k + (1+α)(c₁C_k + K_k) + Σ_c w_c g_c g_cᵀ is constant
 //!   (w_c = (1+α)(k_c + c₁c_c)), so V_k⁻¹, h_c = V_k⁻¹g_c and the contact
-//!   matrix E_k[c,d] = w_c g_cᵀ h_d are computed once;
+//!   matrix E_k\[c,d\] = w_c g_cᵀ h_d are computed once;
 //! - the modal Schur complement is S = A_b + Σ_k Ψ_k (I − E_k) B_kᵀ with
-//!   A_b diagonal, Ψ_k = [ψ_c] and B_k = [w_c ψ_c + (1+α) v c_c ψ_c′] over
+//!   A_b diagonal, Ψ_k = \[ψ_c\] and B_k = \[w_c ψ_c + (1+α) v c_c ψ_c′\] over
 //!   the car's contacts *on the bridge*, so forming it costs
 //!   O(n_modes² · n_contacts) and factoring it O(n_modes³) — linear in the
 //!   number of cars and contacts;
@@ -34,10 +34,10 @@
 //! unilateral tyres, a step in which a tyre lifts off or touches down
 //! rebuilds its car's blocks, V_k without the lifted tyres, and allocates).
 //!
-//! The code follows those seams: [`system`] defines what is integrated,
-//! [`contact`] the tyre kinematics and the unilateral active set,
-//! [`forces`] the force assembly, [`linear`] the reduced linear solve and
-//! [`stepper`] the time stepper with its observer view.
+//! The code follows those seams: `system.rs` defines what is integrated,
+//! `contact.rs` the tyre kinematics and the unilateral active set,
+//! `forces.rs` the force assembly, `linear.rs` the reduced linear solve and
+//! `stepper.rs` the time stepper with its observer view.
 
 mod contact;
 #[cfg(test)]

@@ -274,7 +274,7 @@ impl<'a> CoupledStepper<'a> {
     /// With unilateral tyres, the step is repeated with the tyres whose
     /// force came out tensile released and those of released tyres that
     /// came out compressive back in contact, until the set no longer
-    /// changes (at most [`MAX_ACTIVE_SET_PASSES`] passes).
+    /// changes (at most `MAX_ACTIVE_SET_PASSES` = 8 passes).
     pub fn step(&mut self) -> Result<(), SimError> {
         if !self.sys.unilateral {
             return self.step_once();
