@@ -1,6 +1,7 @@
 //! Rigid multibody straddle-monorail vehicles assembled from parts (bodies,
 //! suspension elements, tyres: a [`VehicleInput`]), trains, static
-//! equilibrium, natural modes and runs on a rigid track.
+//! equilibrium and natural modes (runs on a rigid track are time
+//! integrations, beside the integrators).
 //!
 //! # Model
 //!
@@ -69,7 +70,6 @@ mod equilibrium;
 mod model;
 mod modes;
 mod parts;
-pub mod rigid_track;
 mod suspension;
 mod train;
 mod tyre;
