@@ -4,8 +4,8 @@
 use super::UsageError;
 use monorail_vbi_core::Error;
 use monorail_vbi_core::case::Case;
+use monorail_vbi_core::io::atomic::AtomicFile;
 use monorail_vbi_core::irregularity::{self, TrackPath};
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `profile`.
@@ -107,29 +107,19 @@ fn write_and_report(out: &Path, set: &irregularity::ProfileSet, range: &str) -> 
     Ok(())
 }
 
-/// Writes through `write` into a temporary file beside `out`, then renames
-/// it onto `out`; on failure the temporary file is removed.
+/// Writes through `write` into an [`AtomicFile`] beside `out`, synced and
+/// renamed onto `out` when complete; on failure the temporary is removed.
 fn write_atomically(
     out: &Path,
-    write: impl FnOnce(&mut BufWriter<std::fs::File>) -> std::io::Result<()>,
+    write: impl FnOnce(&mut AtomicFile) -> std::io::Result<()>,
 ) -> anyhow::Result<()> {
-    let name = out
-        .file_name()
-        .ok_or_else(|| UsageError(format!("--out {}: not a file name", out.display())))?;
-    let tmp = out.with_file_name(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| -> std::io::Result<()> {
-        let mut w = BufWriter::new(std::fs::File::create(&tmp)?);
-        write(&mut w)?;
-        w.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        std::fs::rename(&tmp, out)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
+    if out.file_name().is_none() {
+        return Err(UsageError(format!("--out {}: not a file name", out.display())).into());
+    }
+    let mut file = AtomicFile::create(out)?;
+    if let Err(e) = write(&mut file) {
         anyhow::bail!("cannot write {}: {e}", out.display());
     }
+    file.commit_synced()?;
     Ok(())
 }

@@ -3,6 +3,7 @@
 //! and the Python `run()`.
 
 use super::OutputError;
+use super::atomic::write_atomic;
 use super::mcap::LogSummary;
 use super::run_log::{RunLog, RunLogOptions};
 use crate::Error;
@@ -56,29 +57,4 @@ pub fn write_summary(path: &Path, summary: &Summary) -> Result<(), OutputError> 
         message: e.to_string(),
     })?;
     write_atomic(path, text.as_bytes())
-}
-
-/// Writes `bytes` to `path` through a temporary file in the same directory.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
-    use std::io::Write;
-    let err = |m: String| OutputError::Write {
-        path: path.display().to_string(),
-        message: m,
-    };
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| err(e.to_string()))?;
-    tmp.write_all(bytes).map_err(|e| err(e.to_string()))?;
-    // NamedTempFile creates 0600; results are ordinary files.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        tmp.as_file()
-            .set_permissions(std::fs::Permissions::from_mode(0o644))
-            .map_err(|e| err(e.to_string()))?;
-    }
-    tmp.persist(path).map_err(|e| err(e.error.to_string()))?;
-    Ok(())
 }

@@ -9,10 +9,10 @@
 //! * `log_time = publish_time = t_ns`, the **simulation** time in
 //!   nanoseconds, non-decreasing per channel (enforced).
 //! * The file is written to a temporary name beside `path` and renamed to
-//!   `path` by [`McapLog::finish`]; a log dropped without `finish` (error,
-//!   panic, cancelled sweep) removes its temporary and never leaves a
-//!   half-written file at `path`. A killed process can leave a temporary
-//!   `.<name>.<random>.tmp` beside it.
+//!   `path` by [`McapLog::finish`] (an [`AtomicFile`]); a log dropped
+//!   without `finish` (error, panic, cancelled sweep) removes its
+//!   temporary and never leaves a half-written file at `path`. A killed
+//!   process can leave a temporary `.<name>.<random>.tmp` beside it.
 //! * The writer never spawns threads (zstd runs with no worker threads on
 //!   the calling thread), so a parallel sweep's writers use only the sweep's
 //!   own pool. Output bytes depend only on what is written (no wall-clock
@@ -42,16 +42,16 @@ pub mod example;
 
 use std::borrow::Cow;
 use std::collections::BTreeMap;
-use std::io::{BufWriter, Seek, Write};
+use std::io::{Seek, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use ::mcap::records::{MessageHeader, Metadata};
 use ::mcap::{Attachment, Compression, WriteOptions, Writer};
 use serde::Serialize;
-use tempfile::NamedTempFile;
 
 use super::OutputError;
+use super::atomic::AtomicFile;
 use super::foxglove::{SCENE_UPDATE_SCHEMA, scene_update_schema};
 use super::schema::{FlatLayout, INDICES_SCHEMA, IndicesMessage, indices_schema};
 use crate::case::Case;
@@ -139,7 +139,7 @@ struct Channel {
     count: u64,
 }
 
-type FileWriter = Writer<BufWriter<NamedTempFile>>;
+type FileWriter = Writer<AtomicFile>;
 
 /// Distinguishes logs so a handle is never used with another log.
 static NEXT_LOG_ID: AtomicU64 = AtomicU64::new(1);
@@ -171,33 +171,7 @@ impl McapLog {
     /// directory must exist.
     pub fn create(path: impl AsRef<Path>, options: &LogOptions) -> Result<Self, OutputError> {
         let path = path.as_ref().to_path_buf();
-        let write_err = |e: &dyn std::fmt::Display| OutputError::Write {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        };
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        let name = path
-            .file_name()
-            .ok_or_else(|| write_err(&"the path has no file name"))?;
-        let prefix = format!(".{}.", name.to_string_lossy());
-        let mut builder = tempfile::Builder::new();
-        builder.prefix(&prefix).suffix(".tmp");
-        // Ordinary file permissions (tempfile defaults to owner-only),
-        // still restricted by the umask.
-        #[cfg(unix)]
-        {
-            use std::os::unix::fs::PermissionsExt;
-            builder.permissions(std::fs::Permissions::from_mode(0o666));
-        }
-        let file = builder.tempfile_in(&dir).map_err(|e| {
-            write_err(&format!(
-                "cannot create a temporary file in {}: {e}",
-                dir.display()
-            ))
-        })?;
+        let file = AtomicFile::create(&path)?;
         let compression = match options.compression {
             LogCompression::Zstd { .. } => Some(Compression::Zstd),
             LogCompression::Lz4 => Some(Compression::Lz4),
@@ -220,7 +194,7 @@ impl McapLog {
                 crate::VERSION,
                 ::mcap::LIBRARY_IDENTIFIER
             ))
-            .create(BufWriter::with_capacity(1 << 16, file))
+            .create(file)
             .map_err(|e| OutputError::Mcap {
                 path: path.display().to_string(),
                 message: e.to_string(),
@@ -494,15 +468,10 @@ impl McapLog {
             .take()
             .ok_or_else(|| write_err(&"already finished"))?;
         let summary = writer.finish().map_err(mcap_err)?;
-        let mut buffered = writer.into_inner();
-        let bytes = buffered.stream_position().map_err(|e| write_err(&e))?;
-        buffered.flush().map_err(|e| write_err(&e))?;
-        let file = buffered
-            .into_inner()
-            .map_err(|e| write_err(&e.error().to_string()))?;
-        // On failure the temporary is dropped, which removes it.
-        file.persist(&self.path)
-            .map_err(|e| write_err(&format!("cannot rename the temporary file: {}", e.error)))?;
+        let mut file = writer.into_inner();
+        let bytes = file.stream_position().map_err(|e| write_err(&e))?;
+        // On failure the temporary is removed.
+        file.commit()?;
         let stats = summary.stats.unwrap_or_default();
         let messages_per_topic = self
             .channels

@@ -6,6 +6,7 @@
 //! `foxglove.SceneUpdate` types and the builders that draw the bridge and the
 //! train in Foxglove's 3D panel.
 
+pub mod atomic;
 pub mod foxglove;
 pub mod job;
 pub mod mcap;

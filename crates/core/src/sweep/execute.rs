@@ -4,7 +4,7 @@
 
 use super::SweepError;
 use super::file_names::{CASES_DIR, JOURNAL, MANIFEST};
-use super::files::{AtomicFile, remove_temporaries};
+use super::files::{self, remove_temporaries};
 use super::grid::Grid;
 use super::journal::{Entry, Journal, JournalReader, Outcome};
 use super::manifest::{LazySeq, Manifest, ManifestCase, ShardInfo, utc_timestamp};
@@ -541,12 +541,10 @@ impl Context<'_> {
             },
         };
         let path = self.options.out_dir.join(MANIFEST);
-        let mut f = AtomicFile::create(&path)?;
-        serde_json::to_writer_pretty(&mut *f.writer(), &m).map_err(|e| SweepError::io(&path, e))?;
-        f.writer()
-            .write_all(b"\n")
-            .map_err(|e| SweepError::io(&path, e))?;
-        f.commit()
+        let mut f = files::create(&path)?;
+        serde_json::to_writer_pretty(&mut f, &m).map_err(|e| SweepError::io(&path, e))?;
+        f.write_all(b"\n").map_err(|e| SweepError::io(&path, e))?;
+        files::commit(f)
     }
 
     /// Writes `results.csv` and `results.jsonl` from the journal, in case

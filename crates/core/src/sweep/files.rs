@@ -1,72 +1,30 @@
-//! Atomic file writes and the temporaries a killed sweep leaves behind.
+//! The temporaries a killed sweep leaves behind, and the sweep's atomic
+//! writes ([`AtomicFile`], synced before the rename).
 
 use super::SweepError;
-use std::fs::File;
-use std::io::BufWriter;
-use std::path::{Path, PathBuf};
+use crate::io::OutputError;
+use crate::io::atomic::{AtomicFile, is_temporary};
+use std::path::Path;
 
-/// The temporary beside `path` that [`write_atomically`] writes first:
-/// `.<name>.tmp-<pid>`.
-fn temp_path(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    path.with_file_name(format!(".{name}.tmp-{}", std::process::id()))
+/// Starts writing `path` through an [`AtomicFile`].
+pub(crate) fn create(path: &Path) -> Result<AtomicFile, SweepError> {
+    AtomicFile::create(path).map_err(output_error)
 }
 
-/// A file being written under a temporary name, renamed onto its final
-/// path by [`AtomicFile::commit`]; dropped uncommitted, it removes the
-/// temporary, so `path` is either absent, the previous version or complete.
-pub(crate) struct AtomicFile {
-    path: PathBuf,
-    temp: PathBuf,
-    writer: Option<BufWriter<File>>,
+/// Syncs, then renames `file` onto its final path.
+pub(crate) fn commit(file: AtomicFile) -> Result<(), SweepError> {
+    file.commit_synced().map_err(output_error)
 }
 
-impl AtomicFile {
-    /// Starts writing `path`.
-    pub(crate) fn create(path: &Path) -> Result<AtomicFile, SweepError> {
-        let temp = temp_path(path);
-        let file = File::create(&temp).map_err(|e| SweepError::io(&temp, e))?;
-        Ok(AtomicFile {
-            path: path.to_path_buf(),
-            temp,
-            writer: Some(BufWriter::new(file)),
-        })
+/// An output error as a sweep error (`<path>: <message>`).
+fn output_error(e: OutputError) -> SweepError {
+    match e {
+        OutputError::Write { path, message } => SweepError::Io { path, message },
+        other => SweepError::Io {
+            path: String::new(),
+            message: other.to_string(),
+        },
     }
-
-    /// The writer.
-    pub(crate) fn writer(&mut self) -> &mut BufWriter<File> {
-        // Only `commit` takes the writer, and it consumes `self`.
-        self.writer
-            .as_mut()
-            .expect("the writer is present until commit")
-    }
-
-    /// Flushes, syncs and renames the temporary onto the final path.
-    pub(crate) fn commit(mut self) -> Result<(), SweepError> {
-        let writer = self.writer.take().expect("commit runs once");
-        let file = writer
-            .into_inner()
-            .map_err(|e| SweepError::io(&self.temp, e.error()))?;
-        file.sync_all().map_err(|e| SweepError::io(&self.temp, e))?;
-        std::fs::rename(&self.temp, &self.path).map_err(|e| SweepError::io(&self.path, e))
-    }
-}
-
-impl Drop for AtomicFile {
-    fn drop(&mut self) {
-        if self.writer.is_some() {
-            let _ = std::fs::remove_file(&self.temp);
-        }
-    }
-}
-
-/// Whether `name` is a temporary of ours (`.<name>.tmp-<pid>`) or of an
-/// MCAP log (`.<name>.<random>.tmp`).
-fn is_temporary(name: &str) -> bool {
-    name.starts_with('.') && (name.contains(".tmp-") || name.ends_with(".tmp"))
 }
 
 /// Removes the temporaries a killed sweep left in `dir` (not recursive);
@@ -95,20 +53,17 @@ mod tests {
     use std::io::Write;
 
     #[test]
-    fn atomic_file_appears_only_on_commit() {
+    fn sweep_files_appear_only_on_commit() {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("a.csv");
-        let mut f = AtomicFile::create(&p).unwrap();
-        f.writer().write_all(b"x\n").unwrap();
+        let mut f = create(&p).unwrap();
+        f.write_all(b"y\n").unwrap();
         assert!(!p.exists());
-        drop(f);
-        assert!(!p.exists());
-        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
-        let mut f = AtomicFile::create(&p).unwrap();
-        f.writer().write_all(b"y\n").unwrap();
-        f.commit().unwrap();
+        commit(f).unwrap();
         assert_eq!(std::fs::read(&p).unwrap(), b"y\n");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+        let e = create(&dir.path().join("no-dir/b.csv")).err().unwrap();
+        assert!(e.to_string().contains("no-dir"), "{e}");
     }
 
     #[test]

@@ -9,8 +9,9 @@
 //! values), `results.csv` as `NaN`, `inf`, `-inf`.
 
 use super::SweepError;
-use super::files::AtomicFile;
+use super::files;
 use super::runner::RowValue;
+use crate::io::atomic::AtomicFile;
 use serde_json::Value;
 use std::io::Write;
 use std::path::Path;
@@ -165,8 +166,8 @@ fn csv_error(path: &Path, e: impl std::fmt::Display) -> SweepError {
 impl ResultsWriter {
     /// Starts `results.csv` and `results.jsonl` in `dir` with `header`.
     pub(crate) fn create(dir: &Path, header: Vec<String>) -> Result<ResultsWriter, SweepError> {
-        let csv = AtomicFile::create(&dir.join(super::file_names::RESULTS_CSV))?;
-        let jsonl = AtomicFile::create(&dir.join(super::file_names::RESULTS_JSONL))?;
+        let csv = files::create(&dir.join(super::file_names::RESULTS_CSV))?;
+        let jsonl = files::create(&dir.join(super::file_names::RESULTS_JSONL))?;
         let json_keys = json_keys(&header);
         let mut w = ResultsWriter {
             header,
@@ -192,7 +193,6 @@ impl ResultsWriter {
                 .map_err(|e| csv_error(Path::new(super::file_names::RESULTS_CSV), e))?;
         }
         self.csv
-            .writer()
             .write_all(&self.line)
             .map_err(|e| csv_error(Path::new(super::file_names::RESULTS_CSV), e))
     }
@@ -204,15 +204,14 @@ impl ResultsWriter {
         let mut s = json_line(&self.json_keys, cells);
         s.push('\n');
         self.jsonl
-            .writer()
             .write_all(s.as_bytes())
             .map_err(|e| csv_error(Path::new(super::file_names::RESULTS_JSONL), e))
     }
 
     /// Renames both files onto their final names.
     pub(crate) fn commit(self) -> Result<(), SweepError> {
-        self.csv.commit()?;
-        self.jsonl.commit()
+        files::commit(self.csv)?;
+        files::commit(self.jsonl)
     }
 }
 

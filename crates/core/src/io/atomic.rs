@@ -1,0 +1,201 @@
+//! The one way every output file is written: under a temporary name beside
+//! its target, then renamed onto it when complete.
+//!
+//! An [`AtomicFile`] writes `.<name>.<random>.tmp` in the target's directory
+//! (so the rename never crosses a file system), buffered; [`AtomicFile::commit`]
+//! flushes it and renames it onto the target. Until then nothing exists at
+//! the target (or its previous version stays); dropped uncommitted (an
+//! error, a panic, a cancelled sweep), it removes its temporary. A killed
+//! process can leave a temporary behind: [`is_temporary`] recognizes them,
+//! so a resumed sweep removes them.
+//!
+//! Files get ordinary permissions (`0666` less the umask), as a plain
+//! `File::create` would.
+
+use super::OutputError;
+use std::io::{BufWriter, Seek, SeekFrom, Write};
+use std::path::{Path, PathBuf};
+use tempfile::NamedTempFile;
+
+/// Capacity of the write buffer (it bounds the writer's memory; MCAP chunks
+/// are written through it in pieces of this size).
+const BUFFER_BYTES: usize = 1 << 16;
+
+/// A file being written under a temporary name; see the [module docs](self).
+#[derive(Debug)]
+pub struct AtomicFile {
+    path: PathBuf,
+    temp: BufWriter<NamedTempFile>,
+}
+
+impl AtomicFile {
+    /// Starts writing `path`; its directory must exist.
+    pub fn create(path: impl AsRef<Path>) -> Result<AtomicFile, OutputError> {
+        let path = path.as_ref().to_path_buf();
+        let err = |m: String| OutputError::Write {
+            path: path.display().to_string(),
+            message: m,
+        };
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let name = path
+            .file_name()
+            .ok_or_else(|| err("the path has no file name".into()))?;
+        let prefix = format!(".{}.", name.to_string_lossy());
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(&prefix).suffix(".tmp");
+        // Ordinary file permissions (tempfile defaults to owner-only),
+        // still restricted by the umask.
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            builder.permissions(std::fs::Permissions::from_mode(0o666));
+        }
+        let file = builder.tempfile_in(&dir).map_err(|e| {
+            err(format!(
+                "cannot create a temporary file in {}: {e}",
+                dir.display()
+            ))
+        })?;
+        Ok(AtomicFile {
+            temp: BufWriter::with_capacity(BUFFER_BYTES, file),
+            path,
+        })
+    }
+
+    /// The final path.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Flushes the temporary and renames it onto the final path. On failure
+    /// the temporary is removed and the final path is untouched.
+    pub fn commit(self) -> Result<(), OutputError> {
+        self.finish(false)
+    }
+
+    /// [`AtomicFile::commit`], with the data synced to the disk before the
+    /// rename (the sweep's results and manifest, `profile`'s CSV).
+    pub fn commit_synced(self) -> Result<(), OutputError> {
+        self.finish(true)
+    }
+
+    fn finish(self, sync: bool) -> Result<(), OutputError> {
+        let err = |m: String| OutputError::Write {
+            path: self.path.display().to_string(),
+            message: m,
+        };
+        let file = self
+            .temp
+            .into_inner()
+            .map_err(|e| err(e.error().to_string()))?;
+        if sync {
+            file.as_file().sync_all().map_err(|e| err(e.to_string()))?;
+        }
+        // On failure the temporary is dropped, which removes it.
+        file.persist(&self.path)
+            .map_err(|e| err(format!("cannot rename the temporary file: {}", e.error)))?;
+        Ok(())
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.temp.write(buf)
+    }
+
+    fn write_all(&mut self, buf: &[u8]) -> std::io::Result<()> {
+        self.temp.write_all(buf)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.temp.flush()
+    }
+}
+
+impl Seek for AtomicFile {
+    fn seek(&mut self, pos: SeekFrom) -> std::io::Result<u64> {
+        self.temp.seek(pos)
+    }
+}
+
+/// Writes `bytes` to `path` through an [`AtomicFile`].
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+    let mut f = AtomicFile::create(path)?;
+    f.write_all(bytes).map_err(|e| OutputError::Write {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    f.commit()
+}
+
+/// Whether a file name is a temporary of an [`AtomicFile`]
+/// (`.<name>.<random>.tmp`), or of the sweep writers of earlier versions
+/// (`.<name>.tmp-<pid>`), which a killed run may have left.
+pub fn is_temporary(name: &str) -> bool {
+    name.starts_with('.') && (name.contains(".tmp-") || name.ends_with(".tmp"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn file_appears_only_on_commit() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("a.csv");
+        let mut f = AtomicFile::create(&p).unwrap();
+        f.write_all(b"x\n").unwrap();
+        assert!(!p.exists());
+        let written = names(dir.path());
+        assert_eq!(written.len(), 1);
+        assert!(is_temporary(&written[0]), "{written:?}");
+        drop(f);
+        assert!(!p.exists());
+        assert!(names(dir.path()).is_empty());
+        for commit in [AtomicFile::commit, AtomicFile::commit_synced] {
+            let mut f = AtomicFile::create(&p).unwrap();
+            f.write_all(b"y\n").unwrap();
+            commit(f).unwrap();
+            assert_eq!(std::fs::read(&p).unwrap(), b"y\n");
+            assert_eq!(names(dir.path()), ["a.csv"]);
+        }
+        write_atomic(&p, b"z").unwrap();
+        assert_eq!(std::fs::read(&p).unwrap(), b"z");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn files_get_ordinary_permissions() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("s.json");
+        write_atomic(&p, b"{}").unwrap();
+        let plain = dir.path().join("plain");
+        std::fs::File::create(&plain).unwrap();
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        // As `File::create` makes them (0666 less the umask), not owner-only.
+        assert_eq!(mode(&p), mode(&plain));
+    }
+
+    #[test]
+    fn temporaries_are_recognized() {
+        for t in [".results.csv.tmp-42", ".0001-abcd.mcap.Xy12Ab.tmp"] {
+            assert!(is_temporary(t), "{t}");
+        }
+        for n in ["results.csv", "0001-abcd.mcap", ".hidden", "a.tmp"] {
+            assert!(!is_temporary(n), "{n}");
+        }
+    }
+}
