@@ -4,12 +4,12 @@
 //! reference), the static FE solution at quasi-static speed, symmetry,
 //! energy conservation, and convergence in time step and modes.
 
+use monorail_vbi_core::app::job::{RunOutput, run_case};
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::case::overrides::parse_value;
 use monorail_vbi_core::coupling::Smooth;
 use monorail_vbi_core::indices::IndexKind;
 use monorail_vbi_core::integrate::coupled::{CoupledStepper, CoupledSystem, ModalBlock};
-use monorail_vbi_core::io::job::{RunOutput, run_case};
 use monorail_vbi_core::simulate::prepare::Prepared;
 use monorail_vbi_core::simulate::summary::Summary;
 use monorail_vbi_core::simulate::vehicles;

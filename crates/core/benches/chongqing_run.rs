@@ -4,10 +4,10 @@
 //! static reference, summary).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use monorail_vbi_core::app::job::run_case;
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::case::overrides::parse_value;
 use monorail_vbi_core::integrate::coupled::{CoupledStepper, ModalBlock};
-use monorail_vbi_core::io::job::run_case;
 use monorail_vbi_core::simulate::prepare::Prepared;
 use monorail_vbi_core::simulate::run::base_system;
 use monorail_vbi_core::simulate::vehicles;

@@ -5,12 +5,15 @@
 //!
 //! The module tree follows the model, and dependencies point one way:
 //! [`case`] → [`fe`] → [`modal`] → ([`vehicle`], [`irregularity`]) →
-//! [`coupling`] → [`integrate`] → [`indices`]; [`simulate`], [`io`] and
-//! [`sweep`] sit on top.
+//! [`coupling`] → [`integrate`] → [`indices`]; then [`io`] (output formats)
+//! beneath [`simulate`] and [`sweep`], and [`app`] (the pipelines the
+//! front ends call) on top. [`table`] (numeric CSV in, aligned text out) is
+//! a leaf every layer may use.
 //!
 //! Everything is SI inside (m, kg, s, N, rad, Pa); input keys carry their unit
 //! in their name.
 
+pub mod app;
 pub mod case;
 pub mod coupling;
 pub mod error;
@@ -22,6 +25,7 @@ pub mod irregularity;
 pub mod modal;
 pub mod simulate;
 pub mod sweep;
+pub mod table;
 pub mod vehicle;
 
 pub use error::{Error, Result};

@@ -6,9 +6,9 @@
 //! channel, as in a DataFrame.
 
 use crate::errors::CoreError;
+use monorail_vbi_core::app::job::RunOutput;
 use monorail_vbi_core::case::CaseError;
 use monorail_vbi_core::fe::BridgeModel;
-use monorail_vbi_core::io::job::RunOutput;
 use monorail_vbi_core::io::mcap::LogSummary;
 use monorail_vbi_core::modal::ModalBasis;
 use monorail_vbi_core::simulate::record::PointRole;

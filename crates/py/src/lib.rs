@@ -14,8 +14,8 @@ mod sweep;
 use case::PyCase;
 use errors::CoreError;
 use monorail_vbi_core as core;
+use monorail_vbi_core::app::run_log::{LogLevel, RunLogOptions};
 use monorail_vbi_core::indices::{Direction, Weighting};
-use monorail_vbi_core::io::run_log::{LogLevel, RunLogOptions};
 use numpy::PyReadonlyArray1;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -49,7 +49,9 @@ fn modes<'py>(py: Python<'py>, case: Py<PyCase>) -> PyResult<Bound<'py, PyDict>>
 /// text of `summary.json`.
 #[pyfunction]
 fn run<'py>(py: Python<'py>, case: Py<PyCase>) -> PyResult<Bound<'py, PyDict>> {
-    let out = detached(py, || Ok(core::io::job::run_case(&case.get().inner, None)?))?;
+    let out = detached(py, || {
+        Ok(core::app::job::run_case(&case.get().inner, None)?)
+    })?;
     conv::run_dict(py, &out)
 }
 
@@ -84,7 +86,7 @@ fn write_run_log<'py>(
         ..RunLogOptions::default()
     };
     let out = detached(py, || {
-        Ok(core::io::job::run_case(
+        Ok(core::app::job::run_case(
             &case.get().inner,
             Some((&path, opts)),
         )?)

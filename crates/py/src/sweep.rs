@@ -4,7 +4,7 @@
 use crate::errors::CoreError;
 use crate::grid::PyGrid;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use monorail_vbi_core::io::sweep_runner::SolverRunner;
+use monorail_vbi_core::app::solver_runner::SolverRunner;
 use monorail_vbi_core::sweep::{self, CaseDone, PlanSummary, SweepObserver, SweepRows};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;

@@ -4,6 +4,7 @@
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::fe::BridgeModel;
 use monorail_vbi_core::modal::{self, ModalBasis, ModelSummary};
+use monorail_vbi_core::table::text::{Column, TextTable};
 use std::path::PathBuf;
 
 /// Arguments of `modes`.
@@ -39,9 +40,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 
 /// The modes as a fixed-width table.
 fn table(b: &ModalBasis) -> String {
-    let mut s = String::new();
-    s.push_str(&format!(
-        "\n{:>4} {:>9} {:>7}  {:<16} {:<12} {:<24} {:>17}   {:>17}\n",
+    let header = [
         "mode",
         "freq [Hz]",
         "damping",
@@ -49,8 +48,9 @@ fn table(b: &ModalBasis) -> String {
         "component",
         "motion",
         "eff. mass x/y/z %",
-        "cumulative x/y/z %"
-    ));
+        "cumulative x/y/z %",
+    ];
+    let mut rows = vec![header.map(str::to_string).to_vec()];
     for m in &b.modes {
         let c = &m.class;
         let motion = match c.beam_phase {
@@ -65,17 +65,26 @@ fn table(b: &ModalBasis) -> String {
                 100.0 * v[2]
             )
         };
-        s.push_str(&format!(
-            "{:>4} {:>9.3} {:>6.2}%  {:<16} {:<12} {:<24} {:>17}   {:>17}\n",
-            m.index,
-            m.frequency_hz,
-            100.0 * m.damping_ratio,
-            c.kind.name(),
-            c.component.name(),
+        rows.push(vec![
+            m.index.to_string(),
+            format!("{:.3}", m.frequency_hz),
+            format!("{:.2}%", 100.0 * m.damping_ratio),
+            c.kind.name().to_string(),
+            c.component.name().to_string(),
             motion,
             pct(m.effective_mass_fraction),
-            pct(m.cumulative_mass_fraction)
-        ));
+            pct(m.cumulative_mass_fraction),
+        ]);
     }
-    s
+    let columns = TextTable::new(vec![
+        Column::right().fixed(4),
+        Column::right().fixed(9).gap(1),
+        Column::right().fixed(7).gap(1),
+        Column::left().fixed(16).gap(2),
+        Column::left().fixed(12).gap(1),
+        Column::left().fixed(24).gap(1),
+        Column::right().fixed(17).gap(1),
+        Column::right().fixed(17).gap(3),
+    ]);
+    format!("\n{}", columns.render(&rows))
 }

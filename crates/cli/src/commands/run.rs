@@ -3,11 +3,11 @@
 //! index table, writes `DIR/summary.json` and `DIR/run.mcap`.
 
 use super::UsageError;
+use monorail_vbi_core::app::job::{run_case, write_summary};
+use monorail_vbi_core::app::run_log::{LogLevel, RunLogOptions};
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::case::overrides::parse_value;
 use monorail_vbi_core::indices::report::render_table;
-use monorail_vbi_core::io::job::{run_case, write_summary};
-use monorail_vbi_core::io::run_log::{LogLevel, RunLogOptions};
 use monorail_vbi_core::simulate::summary::Summary;
 use std::path::PathBuf;
 

@@ -8,6 +8,7 @@ use monorail_vbi_core::sweep::{
     self, CaseDone, CaseRunner, FakeRunner, Grid, McapMode, PlanSummary, Shard, SweepObserver,
     SweepOptions, SweepReport, SweepState,
 };
+use monorail_vbi_core::table::text::{Column, TextTable};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -72,7 +73,7 @@ fn runner(name: Option<&str>) -> anyhow::Result<Box<dyn CaseRunner>> {
             Ok(Box::new(fake))
         }
         None => Ok(Box::new(
-            monorail_vbi_core::io::sweep_runner::SolverRunner::default(),
+            monorail_vbi_core::app::solver_runner::SolverRunner::default(),
         )),
     }
 }
@@ -276,32 +277,20 @@ fn table<'a>(
 
 fn format_table(rows: &[Vec<String>], more: usize, path: &Path) -> String {
     let ncol = rows.first().map_or(0, Vec::len);
-    let width: Vec<usize> = (0..ncol)
-        .map(|c| rows.iter().map(|r| r[c].chars().count()).max().unwrap_or(0))
-        .collect();
-    let numeric: Vec<bool> = (0..ncol)
+    // A column whose cells are all numbers (or empty) is right-aligned.
+    let columns = (0..ncol)
         .map(|c| {
-            rows[1..]
+            let numeric = rows[1..]
                 .iter()
-                .all(|r| r[c].is_empty() || r[c].parse::<f64>().is_ok())
+                .all(|r| r[c].is_empty() || r[c].parse::<f64>().is_ok());
+            if numeric {
+                Column::right()
+            } else {
+                Column::left()
+            }
         })
         .collect();
-    let mut s = String::new();
-    for r in rows {
-        let cells: Vec<String> = r
-            .iter()
-            .enumerate()
-            .map(|(c, v)| {
-                if numeric[c] {
-                    format!("{v:>w$}", w = width[c])
-                } else {
-                    format!("{v:<w$}", w = width[c])
-                }
-            })
-            .collect();
-        s.push_str(cells.join("  ").trim_end());
-        s.push('\n');
-    }
+    let mut s = TextTable::new(columns).render(rows);
     if more > 0 {
         s.push_str(&format!("… and {more} more rows in {}\n", path.display()));
     }

@@ -2,7 +2,7 @@
 //! prints).
 
 use super::limits::IndexValue;
-use std::fmt::Write;
+use crate::table::text::text_table;
 
 /// Marker at the start of a failing row.
 pub const FAIL_MARK: &str = "!!";
@@ -49,35 +49,6 @@ pub fn render_table(rows: &[IndexValue]) -> String {
     }
     let cells: Vec<Vec<String>> = cells.into_iter().map(Vec::from).collect();
     text_table(&cells, usize::MAX)
-}
-
-/// Aligns `rows` (the first one the header) in columns two spaces apart:
-/// columns before `first_right` left-aligned, the others right-aligned; the
-/// last column is not padded.
-pub fn text_table(rows: &[Vec<String>], first_right: usize) -> String {
-    let ncol = rows.iter().map(Vec::len).max().unwrap_or(0);
-    let mut widths = vec![0usize; ncol];
-    for row in rows {
-        for (w, c) in widths.iter_mut().zip(row) {
-            *w = (*w).max(c.chars().count());
-        }
-    }
-    let mut out = String::new();
-    for row in rows {
-        let mut line = String::new();
-        for (i, (c, &w)) in row.iter().zip(&widths).enumerate() {
-            let last = i + 1 == row.len();
-            let _ = match (i >= first_right, last) {
-                (false, true) => write!(line, "{c}"),
-                (false, false) => write!(line, "{c:<w$}  "),
-                (true, true) => write!(line, "{c:>w$}"),
-                (true, false) => write!(line, "{c:>w$}  "),
-            };
-        }
-        out.push_str(line.trim_end());
-        out.push('\n');
-    }
-    out
 }
 
 #[cfg(test)]

@@ -1,18 +1,21 @@
-//! Output writers: MCAP logs for Foxglove, CSV, JSON summaries.
+//! Output formats: MCAP logs for Foxglove, their message schemas, and the
+//! one atomic-file writer every output goes through.
 //!
 //! [`mcap`] streams time histories to an MCAP file as they are computed
 //! (JSON messages with `jsonschema` schemas), [`schema`] describes the flat
 //! numeric messages and generates their JSON Schemas, [`foxglove`] has the
 //! `foxglove.SceneUpdate` types and the builders that draw the bridge and the
-//! train in Foxglove's 3D panel.
+//! train in Foxglove's 3D panel, and [`atomic`] writes a file under a
+//! temporary name and renames it when complete.
+//!
+//! A leaf: `io` knows the case (to record it) and the index values (to log
+//! them), never the simulation or the sweep; what streams a run into a log
+//! is [`crate::app::run_log`].
 
 pub mod atomic;
 pub mod foxglove;
-pub mod job;
 pub mod mcap;
-pub mod run_log;
 pub mod schema;
-pub mod sweep_runner;
 
 /// Errors while writing outputs.
 #[derive(Debug, thiserror::Error)]

@@ -3,7 +3,8 @@
 //! Format: a header row naming `x_m` and one or more tyre paths
 //! (`running_left`, …, `stabilizing_right`, any order), then one row per
 //! station, comma-separated, values in metres; `x_m` increases strictly.
-//! Empty lines and lines starting with `#` are skipped. The CSV written by
+//! Empty lines and lines starting with `#` are skipped (a numeric CSV of
+//! [`crate::table::csv`], with comments). The CSV written by
 //! `monorail-vbi profile` reads back unchanged. Paths without a column are
 //! zero.
 
@@ -11,6 +12,7 @@ use super::TrackPath;
 use super::profile::{Grid, Profile, hermite};
 use crate::case::CaseError;
 use crate::case::suggest::closest;
+use crate::table::csv::{CsvError, CsvOptions, NumericCsv};
 use std::path::Path;
 
 /// A measured profile as read: stations and one column per path given.
@@ -30,27 +32,34 @@ pub fn read_csv(path: &Path) -> Result<MeasuredProfile, CaseError> {
     parse_csv(&text, &label)
 }
 
-/// Parses CSV text; errors name `label`, the line and the column.
+/// Parses CSV text ([`crate::table::csv`], with comments); errors name
+/// `label`, the line and the column.
 pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, CaseError> {
-    let invalid = |line: usize, col: &str, value: &str, allowed: String| {
+    let invalid = |line: u64, col: &str, value: &str, allowed: String| {
         CaseError::invalid(label, format!("line {line}, column {col}"), value, allowed)
     };
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let Some((header_line, header)) = lines.next() else {
+    let csv_error = |e: CsvError| match e {
+        CsvError::NotANumber {
+            line, name, field, ..
+        } => invalid(line, &name, &field, "must be a finite number".into()),
+        other => CaseError::Syntax {
+            file: label.into(),
+            message: other.to_string(),
+        },
+    };
+    let mut csv = NumericCsv::from_text(text, CsvOptions { comments: true }).map_err(csv_error)?;
+    if csv.names().is_empty() {
         return Err(CaseError::Syntax {
             file: label.into(),
             message: "the file is empty: expected a header row `x_m,<path>,...`".into(),
         });
-    };
+    }
+    let header_line = csv.header_line();
     let names: Vec<&str> = TrackPath::ALL.iter().map(|p| p.name()).collect();
     let mut x_col = None;
     let mut cols: Vec<(usize, TrackPath)> = Vec::new();
-    let fields: Vec<&str> = header.split(',').map(str::trim).collect();
-    for (j, &name) in fields.iter().enumerate() {
+    for (j, name) in csv.names().iter().enumerate() {
+        let name = name.as_str();
         if name == "x_m" && x_col.is_none() {
             x_col = Some(j);
         } else if let Some(p) = TrackPath::from_name(name)
@@ -95,32 +104,16 @@ pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, CaseError> 
     }
     let mut x_m = Vec::new();
     let mut data: Vec<Vec<f64>> = vec![Vec::new(); cols.len()];
-    for (line, row) in lines {
-        let f: Vec<&str> = row.split(',').map(str::trim).collect();
-        if f.len() != fields.len() {
-            return Err(CaseError::Syntax {
-                file: label.into(),
-                message: format!(
-                    "line {line}: {} fields, the header has {}",
-                    f.len(),
-                    fields.len()
-                ),
-            });
-        }
-        let num = |j: usize| -> Result<f64, CaseError> {
-            f[j].parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| invalid(line, fields[j], f[j], "must be a finite number".into()))
-        };
-        let x = num(x_col)?;
+    while let Some(row) = csv.next_row() {
+        let row = row.map_err(csv_error)?;
+        let x = row.number(x_col).map_err(csv_error)?;
         if let Some(&prev) = x_m.last()
             && x <= prev
         {
             return Err(invalid(
-                line,
+                row.line(),
                 "x_m",
-                f[x_col],
+                row.field(x_col),
                 format!(
                     "x_m must increase strictly down the file (the row before has x_m = {prev})"
                 ),
@@ -128,7 +121,7 @@ pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, CaseError> 
         }
         x_m.push(x);
         for (d, (j, _)) in data.iter_mut().zip(&cols) {
-            d.push(num(*j)?);
+            d.push(row.number(*j).map_err(csv_error)?);
         }
     }
     if x_m.len() < 2 {

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum McapLevel {
     /// The resolved case (metadata and TOML attachment) and the `/indices`
-    /// summary (`io::run_log::LogLevel::Summary`): a few kilobytes, so a
+    /// summary (`app::run_log::LogLevel::Summary`): a few kilobytes, so a
     /// large sweep can keep one per case.
     Summary,
     /// Also every time history and the `/scene` (`LogLevel::Full`), for the

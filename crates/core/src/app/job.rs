@@ -2,12 +2,12 @@
 //! MCAP log and write `summary.json` — the unit of work of `run`, `sweep`
 //! and the Python `run()`.
 
-use super::OutputError;
-use super::atomic::write_atomic;
-use super::mcap::LogSummary;
 use super::run_log::{RunLog, RunLogOptions};
 use crate::Error;
 use crate::case::Case;
+use crate::io::OutputError;
+use crate::io::atomic::write_atomic;
+use crate::io::mcap::LogSummary;
 use crate::simulate::prepare::Prepared;
 use crate::simulate::run::{RunResult, Runner};
 use crate::simulate::summary::{Summary, summarize};

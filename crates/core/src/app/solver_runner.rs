@@ -1,4 +1,4 @@
-//! The sweep runner of the real solver: one case end to end
+//! The sweep's case runner of the real solver: one case end to end
 //! ([`run_case`]) turned into a flat results row.
 
 use super::job::run_case;

@@ -1,15 +1,15 @@
 //! Streams a run into an MCAP file for Foxglove: bridge points, car DOFs,
 //! tyre forces, the 3D scene, and at the end the indices.
 
-use super::OutputError;
-use super::foxglove::{BeamGeometry, CarGeometry, CarPose, SceneBuilder, SceneStyle};
-use super::mcap::{
+use crate::case::solver::Fidelity;
+use crate::case::vehicle::DofName;
+use crate::io::OutputError;
+use crate::io::foxglove::{BeamGeometry, CarGeometry, CarPose, SceneBuilder, SceneStyle};
+use crate::io::mcap::{
     ChannelHandle, INDICES_TOPIC, LogOptions, LogSummary, McapLog, SCENE_TOPIC, Throttle,
     body_topic, bridge_topic, tyres_topic,
 };
-use super::schema::{BodyDof, bridge_point_layout, tyre_forces_layout, vehicle_body_layout};
-use crate::case::solver::Fidelity;
-use crate::case::vehicle::DofName;
+use crate::io::schema::{BodyDof, bridge_point_layout, tyre_forces_layout, vehicle_body_layout};
 use crate::simulate::prepare::Prepared;
 use crate::simulate::record::{CarProbe, Frame, FrameSink};
 use crate::simulate::summary::Summary;

@@ -1,0 +1,22 @@
+//! The application layer: the pipelines the front ends (the CLI and the
+//! Python module) call, assembled from the layers below.
+//!
+//! * [`job`]: one case end to end: prepare, run, summarize, and optionally
+//!   stream an MCAP log and write `summary.json` (`run`, each sweep case,
+//!   Python `run()`).
+//! * [`run_log`]: a run streamed into an MCAP file, the adapter from
+//!   [`crate::simulate`]'s frames to [`crate::io`]'s writers.
+//! * [`solver_runner`]: the sweep's [`crate::sweep::CaseRunner`] of the
+//!   coupled solver, a [`job`] turned into a results row.
+//! * [`comfort`]: comfort indices of the columns of a CSV file (`comfort`,
+//!   Python `comfort_csv()`).
+//!
+//! It sits on top: `app` uses [`crate::sweep`], [`crate::simulate`],
+//! [`crate::io`] and the model layers; none of them uses `app`. So `io` stays
+//! a leaf of format writers that knows no simulation, and `sweep` runs any
+//! [`crate::sweep::CaseRunner`] without knowing the solver.
+
+pub mod comfort;
+pub mod job;
+pub mod run_log;
+pub mod solver_runner;
