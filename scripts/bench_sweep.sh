@@ -13,11 +13,12 @@
 #   per case) on the Chongqing case, which measures the sweep machinery's
 #   own scaling.
 #   FAKE_WORK (default 150) sets N; JOBS_MAX (default 2) the second --jobs.
-# Needs a release build (made here) and GNU time (/usr/bin/time).
+# Needs a release build with the fake runner (made here: --features
+# fake-runner) and GNU time (/usr/bin/time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$(pwd)"
-cargo build --release -q -p monorail-vbi-cli
+cargo build --release -q -p monorail-vbi-cli --features fake-runner
 BIN="$ROOT/target/release/monorail-vbi"
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT

@@ -4,9 +4,10 @@
 
 use super::UsageError;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use monorail_vbi_core::app::solver_runner::SolverRunner;
 use monorail_vbi_core::sweep::{
-    self, CaseDone, CaseRunner, FakeRunner, Grid, McapMode, PlanSummary, Shard, SweepObserver,
-    SweepOptions, SweepReport, SweepState,
+    self, CaseDone, CaseRunner, Grid, McapMode, PlanSummary, Shard, SweepObserver, SweepOptions,
+    SweepReport, SweepState,
 };
 use monorail_vbi_core::table::text::{Column, TextTable};
 use std::io::IsTerminal;
@@ -43,8 +44,9 @@ pub struct Args {
     #[arg(long, short = 'q')]
     pub quiet: bool,
     /// Test only: the case runner, `fake[:sleep_ms=N,work=N]` (a
-    /// deterministic stand-in for the solver; the run log is the file named
-    /// by MONORAIL_FAKE_RUN_LOG).
+    /// deterministic stand-in for the solver, in builds with the
+    /// `fake-runner` feature; the run log is the file named by
+    /// MONORAIL_FAKE_RUN_LOG).
     #[arg(long, hide = true)]
     pub runner: Option<String>,
 }
@@ -63,18 +65,19 @@ pub struct Interrupted {
     pub total: usize,
 }
 
-/// The runner behind `--runner`.
+/// The runner behind `--runner`: the solver, or a test double (only in a
+/// build with the `fake-runner` feature, which the CLI's tests enable).
 fn runner(name: Option<&str>) -> anyhow::Result<Box<dyn CaseRunner>> {
-    match name {
-        Some(spec) => {
-            let mut fake =
-                FakeRunner::parse(spec).map_err(|m| UsageError(format!("--runner {m}")))?;
-            fake.run_log = std::env::var_os("MONORAIL_FAKE_RUN_LOG").map(PathBuf::from);
-            Ok(Box::new(fake))
-        }
-        None => Ok(Box::new(
-            monorail_vbi_core::app::solver_runner::SolverRunner::default(),
-        )),
+    let Some(spec) = name else {
+        return Ok(Box::new(SolverRunner::default()));
+    };
+    let run_log = std::env::var_os("MONORAIL_FAKE_RUN_LOG").map(PathBuf::from);
+    match sweep::test_runner(spec, run_log) {
+        Some(r) => r.map_err(|m| UsageError(format!("--runner {m}")).into()),
+        None => Err(UsageError(format!(
+            "--runner {spec}: this build has no test runner (build with --features fake-runner)"
+        ))
+        .into()),
     }
 }
 

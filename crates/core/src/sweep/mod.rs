@@ -22,8 +22,23 @@
 //!   sweep loses nothing and redoes nothing.
 //!
 //! ```
-//! use monorail_vbi_core::sweep::{self, FakeRunner, Grid, SweepOptions};
+//! use monorail_vbi_core::case::Case;
+//! use monorail_vbi_core::sweep::{self, CaseRow, CaseRunner, Grid, McapRequest, SweepOptions};
 //! use std::sync::atomic::AtomicBool;
+//!
+//! /// A runner that reports each case's speed (the solver's is
+//! /// `app::solver_runner::SolverRunner`).
+//! struct Speed;
+//! impl CaseRunner for Speed {
+//!     fn columns(&self, _case: &Case) -> Vec<String> {
+//!         vec!["speed_m_per_s".into()]
+//!     }
+//!     fn run(&self, case: &Case, _mcap: Option<&McapRequest>) -> Result<CaseRow, monorail_vbi_core::Error> {
+//!         let mut row = CaseRow::new();
+//!         row.push("speed_m_per_s", case.spec().train.as_ref().map(|t| t.speed_m_per_s()));
+//!         Ok(row)
+//!     }
+//! }
 //!
 //! let dir = std::env::temp_dir().join(format!("sweep-doc-{}", std::process::id()));
 //! std::fs::create_dir_all(&dir).unwrap();
@@ -32,18 +47,21 @@
 //! let grid_text = "base_case = \"base.toml\"\n[axes]\ntrain.speed_kmh = { start = 20, stop = 80, step = 20 }\n";
 //! let grid = Grid::from_toml_str(grid_text, "grid.toml", &dir)?;
 //! assert_eq!(grid.len(), 4);
-//! let options = SweepOptions::new(dir.join("out"));
-//! let report = sweep::run(&grid, &FakeRunner::default(), &options, &(), &AtomicBool::new(false))?;
+//! let options = SweepOptions { mcap: sweep::McapMode::None, ..SweepOptions::new(dir.join("out")) };
+//! let report = sweep::run(&grid, &Speed, &options, &(), &AtomicBool::new(false))?;
 //! assert_eq!(report.counts.ok, 4);
 //! let csv = std::fs::read_to_string(dir.join("out/results.csv")).unwrap();
-//! assert!(csv.starts_with("case_id,train.speed_kmh,"));
+//! assert!(csv.starts_with("case_id,train.speed_kmh,speed_m_per_s,status,error\n"));
 //! # std::fs::remove_dir_all(&dir).unwrap();
 //! # Ok::<(), monorail_vbi_core::sweep::SweepError>(())
 //! ```
+//!
+//! The sweep's own tests use a test double, [`fake::FakeRunner`], compiled
+//! only in tests and with the `fake-runner` feature.
 
 mod execute;
 mod expand;
-#[doc(hidden)]
+#[cfg(any(test, feature = "fake-runner"))]
 pub mod fake;
 mod files;
 pub mod grid;
@@ -60,6 +78,7 @@ pub use execute::{
     CaseCounts, CaseDone, McapMode, PlanSummary, SweepObserver, SweepOptions, SweepReport,
     SweepState, default_out_dir, run,
 };
+#[cfg(any(test, feature = "fake-runner"))]
 pub use fake::FakeRunner;
 pub use grid::{Axis, Grid, MAX_CASES};
 pub use rows::{PointRow, SweepRows, run_rows};
@@ -68,6 +87,30 @@ pub use runner::{CaseRow, CaseRunner, McapLevel, McapRequest, RowValue};
 pub use shard::Shard;
 
 use crate::case::CaseError;
+use std::path::PathBuf;
+
+/// The sweep's test double named by `spec` (`fake[:sleep_ms=N,work=N]`,
+/// see `sweep::fake`), appending each case's input hash to `run_log` when
+/// given: what the CLI's hidden `sweep --runner` runs. `None` in a build
+/// without the `fake-runner` feature: a release build has no test double.
+#[doc(hidden)]
+pub fn test_runner(
+    spec: &str,
+    run_log: Option<PathBuf>,
+) -> Option<Result<Box<dyn CaseRunner>, String>> {
+    #[cfg(any(test, feature = "fake-runner"))]
+    {
+        Some(
+            FakeRunner::parse(spec)
+                .map(|r| Box::new(FakeRunner { run_log, ..r }) as Box<dyn CaseRunner>),
+        )
+    }
+    #[cfg(not(any(test, feature = "fake-runner")))]
+    {
+        let _ = (spec, run_log);
+        None
+    }
+}
 
 /// Names of the files a sweep writes in its output directory.
 pub mod file_names {

@@ -1,6 +1,6 @@
 //! The interface between a sweep and whatever computes one case: the
-//! coupled solver (`simulate`) in production, [`super::FakeRunner`] in the
-//! sweep's own tests.
+//! coupled solver (`app::solver_runner`) in production, a test double
+//! (`sweep::fake`) in the sweep's own tests.
 
 use crate::case::Case;
 use std::path::PathBuf;
