@@ -1,8 +1,11 @@
 //! Axis values from numeric ranges, and the product of axis groups.
 
-use super::grid::MAX_CASES;
 use crate::case::suggest::closest;
 use crate::case::{CaseError, Validator};
+
+/// Largest number of grid points (a bigger grid is taken for a typo, e.g.
+/// a step a thousand times too fine), and of values of one range.
+pub const MAX_CASES: usize = 1_000_000;
 
 /// Keys of a range table.
 pub(crate) const RANGE_KEYS: [&str; 4] = ["start", "stop", "step", "count"];

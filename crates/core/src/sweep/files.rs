@@ -1,7 +1,7 @@
 //! The temporaries a killed sweep leaves behind, and the sweep's atomic
 //! writes ([`AtomicFile`], synced before the rename).
 
-use super::SweepError;
+use super::error::SweepError;
 use crate::io::OutputError;
 use crate::io::atomic::{AtomicFile, is_temporary};
 use std::path::Path;

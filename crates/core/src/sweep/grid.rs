@@ -16,8 +16,9 @@
 //! product of the axis groups (each zip group, and every other axis on its
 //! own) with the last group varying fastest, as nested loops would.
 
+use super::error::{InvalidPoint, SweepError};
+pub use super::expand::MAX_CASES;
 use super::expand::{Product, range_values};
-use super::{InvalidPoint, SweepError};
 use crate::case::overrides::{Segment, parse_path};
 use crate::case::suggest::closest;
 use crate::case::{Case, CaseError, Validator, deser, hash_table};
@@ -31,10 +32,6 @@ pub(crate) type Rejected<'a, T> = dyn Fn(usize, &InvalidPoint) -> Result<T, Swee
 
 /// The current (and only) grid format version.
 pub const GRID_SCHEMA_VERSION: u32 = 1;
-
-/// Largest number of grid points (a bigger grid is taken for a typo, e.g.
-/// a step a thousand times too fine).
-pub const MAX_CASES: usize = 1_000_000;
 
 /// The grid file as written.
 #[derive(Debug, Deserialize)]

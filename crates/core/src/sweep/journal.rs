@@ -7,7 +7,7 @@
 //! mid-line leaves a tail without `\n`, which [`Journal::recover`] cuts off
 //! before anything is appended.
 
-use super::SweepError;
+use super::error::SweepError;
 use super::runner::{CaseRow, RowValue};
 use serde_json::{Map, Value, json};
 use std::fs::{File, OpenOptions};

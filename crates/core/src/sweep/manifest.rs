@@ -3,6 +3,7 @@
 //! second) and at its end, so a killed sweep leaves a valid manifest that
 //! lags the journal by at most that interval.
 
+use super::report::CaseCounts;
 use serde::Serialize;
 use std::time::{SystemTime, UNIX_EPOCH};
 
@@ -20,7 +21,7 @@ pub(crate) struct Manifest<'a> {
     pub shard: ShardInfo,
     pub mcap: &'static str,
     pub jobs: usize,
-    pub counts: super::execute::CaseCounts,
+    pub counts: CaseCounts,
     pub columns: &'a [String],
     pub warnings: &'a [String],
     pub cases: LazySeq<'a, ManifestCase<'a>>,

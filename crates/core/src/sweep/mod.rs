@@ -59,6 +59,8 @@
 //! The sweep's own tests use a test double, [`fake::FakeRunner`], compiled
 //! only in tests and with the `fake-runner` feature.
 
+mod drive;
+mod error;
 mod execute;
 mod expand;
 #[cfg(any(test, feature = "fake-runner"))]
@@ -67,6 +69,9 @@ mod files;
 pub mod grid;
 mod journal;
 mod manifest;
+mod options;
+mod plan;
+mod report;
 pub mod results;
 mod rows;
 pub mod runner;
@@ -74,19 +79,18 @@ pub mod shard;
 #[cfg(test)]
 mod testing;
 
-pub use execute::{
-    CaseCounts, CaseDone, McapMode, PlanSummary, SweepObserver, SweepOptions, SweepReport,
-    SweepState, default_out_dir, run,
-};
+pub use error::{InvalidPoint, SweepError};
+pub use execute::run;
 #[cfg(any(test, feature = "fake-runner"))]
 pub use fake::FakeRunner;
 pub use grid::{Axis, Grid, MAX_CASES};
+pub use options::{McapMode, SweepOptions, default_out_dir};
+pub use report::{CaseCounts, CaseDone, PlanSummary, SweepObserver, SweepReport, SweepState};
 pub use rows::{PointRow, SweepRows, run_rows};
 
 pub use runner::{CaseRow, CaseRunner, McapLevel, McapRequest, RowValue};
 pub use shard::Shard;
 
-use crate::case::CaseError;
 use std::path::PathBuf;
 
 /// The sweep's test double named by `spec` (`fake[:sleep_ms=N,work=N]`,
@@ -125,123 +129,4 @@ pub mod file_names {
     pub const JOURNAL: &str = "journal.jsonl";
     /// Directory of the per-case MCAP files (`cases/<case_id>.mcap`).
     pub const CASES_DIR: &str = "cases";
-}
-
-/// Errors of a sweep. Grid and output-directory problems are the user's
-/// input ([`SweepError::is_input_error`]); a failing *case* is not an
-/// error of the sweep but a row with status `failed`.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum SweepError {
-    /// The grid file is invalid (syntax, unknown key, bad axis or zip
-    /// group); names the grid file and the key path.
-    #[error(transparent)]
-    Grid(CaseError),
-    /// A grid point that the base case rejects (unknown key path, wrong
-    /// type, value out of range), found before anything runs.
-    #[error(transparent)]
-    Point(Box<InvalidPoint>),
-    /// The output directory cannot be used (it holds another sweep and
-    /// `resume` is off, or it is not a directory).
-    #[error("--out {path}: {reason}")]
-    OutDir {
-        /// The directory.
-        path: String,
-        /// Why.
-        reason: String,
-    },
-    /// An output file cannot be written or read back.
-    #[error("{path}: {message}")]
-    Io {
-        /// The file.
-        path: String,
-        /// What went wrong.
-        message: String,
-    },
-    /// The runner's columns clash with the sweep's own (`case_id`,
-    /// `status`, `error`, an axis key).
-    #[error("the runner's column `{name}` clashes with {with}")]
-    ColumnClash {
-        /// The column name.
-        name: String,
-        /// What it clashes with.
-        with: String,
-    },
-    /// The thread pool cannot be built.
-    #[error("cannot start {jobs} worker threads: {message}")]
-    Pool {
-        /// Requested threads.
-        jobs: usize,
-        /// The operating system's message.
-        message: String,
-    },
-}
-
-/// A grid point that the base case rejects; see [`SweepError::Point`].
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{}", self.message())]
-pub struct InvalidPoint {
-    /// Grid file label.
-    pub grid: String,
-    /// The axis the error is about (`None` when it is at another key,
-    /// e.g. one that two axes' values make inconsistent).
-    pub axis: Option<String>,
-    /// That axis's value at this point.
-    pub value: Option<String>,
-    /// The other overrides of this point (`key = value, ...`).
-    pub others: String,
-    /// Zero-based index of the point in expansion order.
-    pub index: usize,
-    /// Number of grid points.
-    pub count: usize,
-    /// How many grid points are invalid in all.
-    pub invalid_points: usize,
-    /// What the case loader said (part of this error's message, so not
-    /// a separate `source()`).
-    pub error: CaseError,
-}
-
-impl InvalidPoint {
-    fn message(&self) -> String {
-        let count = self.count;
-        let point = format!("grid point {} of {count}", self.index + 1);
-        let head = match (&self.axis, &self.value) {
-            (Some(a), Some(v)) if self.others.is_empty() => format!("axis `{a}` = {v} ({point})"),
-            (Some(a), Some(v)) => format!("axis `{a}` = {v} ({point}, with {})", self.others),
-            _ => format!("{point} ({})", self.others),
-        };
-        let more = if self.invalid_points > 1 {
-            format!(
-                " ({} of the {count} grid points are invalid; this is the first)",
-                self.invalid_points
-            )
-        } else {
-            String::new()
-        };
-        format!("{}: {head}: {}{more}", self.grid, self.error)
-    }
-}
-
-impl SweepError {
-    /// Whether the error is the user's input (grid, a grid point, the output
-    /// directory): exit status 2.
-    pub fn is_input_error(&self) -> bool {
-        matches!(
-            self,
-            SweepError::Grid(_) | SweepError::Point(_) | SweepError::OutDir { .. }
-        )
-    }
-
-    pub(crate) fn io(path: &std::path::Path, e: impl std::fmt::Display) -> Self {
-        SweepError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        }
-    }
-}
-
-impl From<CaseError> for SweepError {
-    fn from(e: CaseError) -> Self {
-        SweepError::Grid(e)
-    }
 }

@@ -8,7 +8,7 @@
 //! `results.jsonl` writes non-finite numbers as `null` (as it writes missing
 //! values), `results.csv` as `NaN`, `inf`, `-inf`.
 
-use super::SweepError;
+use super::error::SweepError;
 use super::files;
 use super::runner::RowValue;
 use crate::io::atomic::AtomicFile;

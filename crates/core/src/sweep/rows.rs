@@ -5,13 +5,12 @@
 //! so a row is the line `results.jsonl` holds for that point, byte for
 //! byte.
 
-use super::SweepError;
-use super::execute::{
-    CaseCounts, CaseDone, PlanSummary, SweepObserver, SweepState, build_pool, drive, plan,
-    row_cells, run_timed, warn_unannounced,
-};
+use super::drive::{build_pool, drive, run_timed, warn_unannounced};
+use super::error::SweepError;
 use super::grid::Grid;
 use super::journal::Outcome;
+use super::plan::{plan, row_cells};
+use super::report::{CaseCounts, CaseDone, PlanSummary, SweepObserver, SweepState};
 use super::results::{json_keys, json_line};
 use super::runner::CaseRunner;
 use crate::case::Validator;

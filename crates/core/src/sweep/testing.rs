@@ -1,6 +1,7 @@
 //! Helpers of the sweep's unit tests: a directory with a base case.
 
-use super::{Grid, SweepError};
+use super::error::SweepError;
+use super::grid::Grid;
 use std::path::Path;
 
 /// The base case of the sweep tests: the minimal bridge with two 22 m

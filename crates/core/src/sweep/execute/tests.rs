@@ -5,8 +5,9 @@ use super::*;
 use crate::case::Case;
 use crate::sweep::file_names::{RESULTS_CSV, RESULTS_JSONL};
 use crate::sweep::testing::Dir;
-use crate::sweep::{FakeRunner, Shard};
+use crate::sweep::{CaseRow, FakeRunner, Shard, default_out_dir};
 use std::path::Path;
+use std::sync::atomic::AtomicUsize;
 
 const GRID: &str =
     "[axes]\ntrain.speed_kmh = [20, 40, 60]\ntrain.passenger_load = [\"empty\", \"overload\"]\n";

@@ -1,0 +1,144 @@
+//! Driving the cases: a pool of worker threads of the sweep's own, each
+//! taking the next case when it is free, and one case run with its errors
+//! and panics turned into a failure text.
+
+use super::error::SweepError;
+use super::grid::Grid;
+use super::journal::Outcome;
+use super::runner::{CaseRow, CaseRunner, McapRequest};
+use std::collections::HashSet;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+/// The worker threads (`jobs`, or all cores for 0) and a rayon pool of
+/// that many threads, owned by one sweep call (never the global pool).
+pub(super) fn build_pool(jobs: usize) -> Result<(usize, rayon::ThreadPool), SweepError> {
+    let jobs = if jobs == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        jobs
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .thread_name(|i| format!("sweep-{i}"))
+        .build()
+        .map_err(|e| SweepError::Pool {
+            jobs,
+            message: e.to_string(),
+        })?;
+    Ok((jobs, pool))
+}
+
+/// Calls `body(i)` for `i` in `0..n` on `workers` threads of `pool`, each
+/// taking the next `i` when it is free; no new `i` starts once `cancel` or
+/// `stop` is set.
+pub(super) fn drive(
+    pool: &rayon::ThreadPool,
+    workers: usize,
+    n: usize,
+    cancel: &AtomicBool,
+    stop: &AtomicBool,
+    body: impl Fn(usize) + Sync,
+) {
+    let next = AtomicUsize::new(0);
+    let worker = || {
+        while !(cancel.load(Ordering::SeqCst) || stop.load(Ordering::SeqCst)) {
+            let i = next.fetch_add(1, Ordering::SeqCst);
+            if i >= n {
+                break;
+            }
+            body(i);
+        }
+    };
+    pool.scope(|s| {
+        for _ in 0..workers.min(n) {
+            s.spawn(|_| worker());
+        }
+    });
+}
+
+/// Warns (once per column) about columns of `row` that the runner's
+/// `columns()` did not announce: they are left out of the results.
+pub(super) fn warn_unannounced(
+    announced: &HashSet<&str>,
+    row: &CaseRow,
+    case_id: &str,
+    warned: &mut HashSet<String>,
+    warnings: &mut Vec<String>,
+) {
+    for (name, _) in &row.columns {
+        if !announced.contains(name.as_str()) && warned.insert(name.clone()) {
+            warnings.push(format!(
+                "case {case_id}: the runner returned column `{name}`, which its columns() did not list; it is left out of the results"
+            ));
+        }
+    }
+}
+
+/// Text of a panic payload.
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".to_string())
+}
+
+/// Runs point `k`; any error or panic becomes the failure text (one line).
+pub(super) fn run_one(
+    grid: &Grid,
+    runner: &dyn CaseRunner,
+    k: usize,
+    mcap: Option<&McapRequest>,
+) -> Result<CaseRow, String> {
+    let case = grid.case(k).map_err(|e| e.to_string())?;
+    match catch_unwind(AssertUnwindSafe(|| runner.run(&case, mcap))) {
+        Ok(Ok(row)) => Ok(row),
+        Ok(Err(e)) => Err(e.to_string()),
+        Err(payload) => Err(format!(
+            "the runner panicked: {}",
+            panic_message(payload.as_ref())
+        )),
+    }
+    .map_err(|e| {
+        e.split('\n')
+            .map(str::trim_end)
+            .collect::<Vec<_>>()
+            .join("; ")
+    })
+}
+
+/// A case that ran (or failed), with its wall time.
+pub(super) struct Ran {
+    pub(super) outcome: Outcome,
+    pub(super) error: Option<String>,
+    pub(super) row: CaseRow,
+    pub(super) elapsed: Duration,
+}
+
+/// [`run_one`] timed, its failure turned into an empty row.
+pub(super) fn run_timed(
+    grid: &Grid,
+    runner: &dyn CaseRunner,
+    k: usize,
+    mcap: Option<&McapRequest>,
+) -> Ran {
+    let t0 = Instant::now();
+    let result = run_one(grid, runner, k, mcap);
+    let elapsed = t0.elapsed();
+    match result {
+        Ok(row) => Ran {
+            outcome: Outcome::Ok,
+            error: None,
+            row,
+            elapsed,
+        },
+        Err(msg) => Ran {
+            outcome: Outcome::Failed,
+            error: Some(msg),
+            row: CaseRow::new(),
+            elapsed,
+        },
+    }
+}
