@@ -1,0 +1,28 @@
+//! The `foxglove.SceneUpdate` message family (the part we send) and the
+//! builders that draw the track beams and the train in Foxglove's 3D panel.
+//!
+//! Field names and types follow Foxglove's published JSON Schemas (npm
+//! `@foxglove/schemas`, `foxglove.SceneUpdate` and the types it references);
+//! every field the official schema marks required is always written, the
+//! primitives we never send (arrows, spheres, …) as empty lists. The test
+//! suite validates every message we write against the official schema.
+//!
+//! The scene is drawn in one frame, [`SceneStyle::frame_id`] (`world` by
+//! default): x along the line, y lateral (left), z up, metres.
+//! Deflections are millimetres on a 20 m span, so they are drawn magnified
+//! by [`SceneStyle::deflection_scale`]; the cars' dynamic displacements get
+//! the same factor, so that they ride on the drawn beam.
+//!
+//! [`messages`] has the message types, [`schema`] the JSON Schema written
+//! with the channel, [`scene`] the builder of the frames.
+
+pub mod messages;
+pub mod scene;
+pub mod schema;
+
+pub use messages::{
+    Color, CubePrimitive, Duration, KeyValuePair, LinePrimitive, LineType, Point3, Pose,
+    Quaternion, SceneEntity, SceneEntityDeletion, SceneUpdate, Time, Unused, Vector3,
+};
+pub use scene::{BeamGeometry, CarGeometry, CarPose, SceneBuilder, SceneStyle};
+pub use schema::{SCENE_UPDATE_SCHEMA, scene_update_schema};
