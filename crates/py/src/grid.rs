@@ -5,7 +5,7 @@ use crate::case::PyCase;
 use crate::conv;
 use crate::errors::CoreError;
 use monorail_vbi_core::case::{Case, CaseError};
-use monorail_vbi_core::sweep::{Grid, SweepError};
+use monorail_vbi_core::sweep::{Grid, GridTree, SweepError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple, PyType};
 use std::path::PathBuf;
@@ -37,12 +37,6 @@ fn base_dir_or_cwd(base_dir: Option<PathBuf>) -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("."))
 }
 
-/// A TOML key, quoted (`"bridge.spans_m[0]"` stays one key: the grid
-/// reads a quoted dotted key as the same key path).
-fn key(k: &str) -> String {
-    toml::Value::String(k.to_string()).to_string()
-}
-
 fn not_str(path: &str, k: &Bound<'_, PyAny>) -> CoreError {
     CoreError::from(CaseError::Type {
         file: DICT_LABEL.to_string(),
@@ -51,69 +45,47 @@ fn not_str(path: &str, k: &Bound<'_, PyAny>) -> CoreError {
     })
 }
 
-/// The axes of a dict as `key = value` lines, in dict order: a nested dict
-/// without `start` is a level of key path, anything else an axis.
-fn axis_lines(d: &Bound<'_, PyDict>, prefix: &str, out: &mut String) -> Result<(), CoreError> {
+/// A Python value as a grid tree node: a dict is a table (keys in dict
+/// order), anything else a value; the core tells axes from levels of key
+/// path.
+fn node(v: &Bound<'_, PyAny>, path: &str) -> Result<GridTree, CoreError> {
+    let Ok(d) = v.cast::<PyDict>() else {
+        return Ok(GridTree::Value(conv::toml_value(v, DICT_LABEL, path)?));
+    };
+    let mut entries = Vec::with_capacity(d.len());
     for (k, v) in d.iter() {
-        let k: String = k
-            .extract()
-            .map_err(|_| not_str(&format!("axes.{prefix}"), &k))?;
-        let path = if prefix.is_empty() {
-            k
-        } else {
-            format!("{prefix}.{k}")
-        };
-        match v.cast::<PyDict>() {
-            Ok(inner) if !inner.contains("start").unwrap_or(false) => {
-                axis_lines(inner, &path, out)?
-            }
-            _ => {
-                let value = conv::toml_value(&v, DICT_LABEL, &format!("axes.{path}"))?;
-                out.push_str(&format!("{} = {value}\n", key(&path)));
-            }
-        }
+        let k: String = k.extract().map_err(|_| not_str(path, &k))?;
+        let sub = format!("{path}.{k}");
+        entries.push((k, node(&v, &sub)?));
     }
-    Ok(())
+    Ok(GridTree::Table(entries))
 }
 
-/// A grid dict as grid-file text, keys in dict order, and the base case
-/// when it is given as a `Case`.
-fn dict_text(d: &Bound<'_, PyDict>) -> Result<(String, Option<Case>), CoreError> {
-    let (mut head, mut axes, mut base) = (String::new(), None, None);
+/// A grid dict as a grid tree, and the base case when it is given as a
+/// `Case` (a path is the `base_case` key).
+fn dict_tree(d: &Bound<'_, PyDict>) -> Result<(Vec<(String, GridTree)>, Option<Case>), CoreError> {
+    let (mut entries, mut base) = (Vec::with_capacity(d.len()), None);
     for (k, v) in d.iter() {
         let k: String = k.extract().map_err(|_| not_str("", &k))?;
-        match k.as_str() {
-            "base_case" if v.is_instance_of::<PyCase>() => {
-                base = v.cast::<PyCase>().ok().map(|c| c.get().inner.clone());
-            }
-            "base_case" => {
-                let p: PathBuf = v.extract().map_err(|_| {
-                    CoreError::from(CaseError::Type {
-                        file: DICT_LABEL.to_string(),
-                        path: "base_case".to_string(),
-                        message: format!(
-                            "expected a monorail_vbi.Case or the path of a case file, got {v}"
-                        ),
-                    })
-                })?;
-                let value = toml::Value::String(p.display().to_string());
-                head.push_str(&format!("base_case = {value}\n"));
-            }
-            "axes" if v.is_instance_of::<PyDict>() => {
-                let mut lines = String::from("[axes]\n");
-                if let Ok(ax) = v.cast::<PyDict>() {
-                    axis_lines(ax, "", &mut lines)?;
-                }
-                axes = Some(lines);
-            }
-            _ => {
-                let value = conv::toml_value(&v, DICT_LABEL, &k)?;
-                head.push_str(&format!("{} = {value}\n", key(&k)));
-            }
+        if k != "base_case" {
+            entries.push((k.clone(), node(&v, &k)?));
+        } else if let Ok(c) = v.cast::<PyCase>() {
+            base = Some(c.get().inner.clone());
+        } else {
+            let p: PathBuf = v.extract().map_err(|_| {
+                CoreError::from(CaseError::Type {
+                    file: DICT_LABEL.to_string(),
+                    path: "base_case".to_string(),
+                    message: format!(
+                        "expected a monorail_vbi.Case or the path of a case file, got {v}"
+                    ),
+                })
+            })?;
+            let path = toml::Value::String(p.display().to_string());
+            entries.push((k, GridTree::Value(path)));
         }
     }
-    head.push_str(&axes.unwrap_or_default());
-    Ok((head, base))
+    Ok((entries, base))
 }
 
 #[pymethods]
@@ -163,8 +135,10 @@ impl PyGrid {
         grid: &Bound<'_, PyDict>,
         base_dir: Option<PathBuf>,
     ) -> PyResult<Self> {
-        let (text, base) = dict_text(grid)?;
-        Self::build(&text, DICT_LABEL, base_dir, base)
+        let (entries, base) = dict_tree(grid)?;
+        let inner = Grid::from_tree(&entries, DICT_LABEL, base_dir_or_cwd(base_dir), base)
+            .map_err(sweep_err)?;
+        Ok(PyGrid { inner })
     }
 
     /// Checks every grid point against the base case; raises `CaseError`

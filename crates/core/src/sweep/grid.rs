@@ -17,6 +17,8 @@
 //! own) with the last group varying fastest, as nested loops would.
 
 use super::error::{InvalidPoint, SweepError};
+mod tree;
+
 pub use super::expand::MAX_CASES;
 use super::expand::{Product, range_values};
 use crate::case::overrides::{Segment, parse_path};
@@ -25,6 +27,7 @@ use crate::case::{Case, CaseError, Validator, deser, hash_table};
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+pub use tree::GridTree;
 
 /// What [`Grid::for_each_case`] makes of a point the case's semantic checks
 /// reject: `(point index, its error)` → the value for `fold`.
@@ -253,6 +256,18 @@ impl Grid {
         };
         grid.hash = hash_table(&grid.resolved_table());
         Ok(grid)
+    }
+
+    /// A grid given as a tree of keys in their order (a Python dict shaped
+    /// like the grid file): the grid of its text ([`GridTree::grid_text`],
+    /// which [`Grid::text`] then holds), as [`Grid::with_base_case`] reads it.
+    pub fn from_tree(
+        entries: &[(String, GridTree)],
+        label: &str,
+        base_dir: impl AsRef<Path>,
+        base: Option<Case>,
+    ) -> Result<Grid, SweepError> {
+        Self::with_base_case(&GridTree::grid_text(entries), label, base_dir, base)
     }
 
     /// Number of grid points.
@@ -551,9 +566,10 @@ fn canonical(segs: &[Segment]) -> String {
     s
 }
 
-/// A table is a range (rather than a level of key path) when it has `start`.
-fn is_range(t: &toml::Table) -> bool {
-    t.contains_key("start")
+/// A table under `[axes]` is a range (an axis), rather than a level of
+/// key path, when one of its keys is `start`.
+fn is_range<'a>(mut keys: impl Iterator<Item = &'a str>) -> bool {
+    keys.any(|k| k == "start")
 }
 
 fn join(prefix: &str, key: &str) -> String {
@@ -581,7 +597,9 @@ fn collect_leaves<'a>(
         let path = join(prefix, k);
         match value {
             toml::Value::Array(list) => out.push((path, Leaf::List(list))),
-            toml::Value::Table(inner) if is_range(inner) => out.push((path, Leaf::Range(inner))),
+            toml::Value::Table(inner) if is_range(inner.keys().map(String::as_str)) => {
+                out.push((path, Leaf::Range(inner)))
+            }
             toml::Value::Table(inner) => collect_leaves(inner, &path, v, out)?,
             other => {
                 return Err(v.error(
@@ -603,7 +621,9 @@ fn axis_positions(text: &str) -> HashMap<String, usize> {
         for (k, v) in t.iter() {
             let path = join(prefix, k.get_ref());
             match v.get_ref() {
-                DeValue::Table(inner) if !inner.iter().any(|(k, _)| k.get_ref() == "start") => {
+                DeValue::Table(inner)
+                    if !is_range(inner.iter().map(|(k, _)| k.get_ref().as_ref())) =>
+                {
                     walk(inner, &path, out)
                 }
                 _ => {

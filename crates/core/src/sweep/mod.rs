@@ -83,7 +83,7 @@ pub use error::{InvalidPoint, SweepError};
 pub use execute::run;
 #[cfg(any(test, feature = "fake-runner"))]
 pub use fake::FakeRunner;
-pub use grid::{Axis, Grid, MAX_CASES};
+pub use grid::{Axis, Grid, GridTree, MAX_CASES};
 pub use options::{McapMode, SweepOptions, default_out_dir};
 pub use report::{CaseCounts, CaseDone, PlanSummary, SweepObserver, SweepReport, SweepState};
 pub use rows::{PointRow, SweepRows, run_rows};
