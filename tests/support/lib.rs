@@ -80,12 +80,9 @@ pub fn modes_of(
     monorail_vbi_core::fe::BridgeModel,
     monorail_vbi_core::modal::ModalBasis,
 ) {
-    let v = case.validator();
-    let bridge = monorail_vbi_core::fe::BridgeModel::build(case.spec(), &v)
-        .unwrap_or_else(|e| panic!("cannot build {}: {e}", case.label()));
-    let basis = monorail_vbi_core::modal::analyse_case(&bridge, case.spec(), &v)
-        .unwrap_or_else(|e| panic!("modal analysis of {}: {e}", case.label()));
-    (bridge, basis)
+    let m = monorail_vbi_core::simulate::modes::bridge_modes(case)
+        .unwrap_or_else(|e| panic!("bridge and modes of {}: {e}", case.label()));
+    (m.bridge, m.modal)
 }
 
 /// The beam of `cases/benchmarks/ss-beam-22m.toml` (C60 box 0.85 m x 1.5 m,

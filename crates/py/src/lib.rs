@@ -35,14 +35,10 @@ where
 /// Natural modes of the bridge of a case (see `monorail_vbi.modes`).
 #[pyfunction]
 fn modes<'py>(py: Python<'py>, case: Py<PyCase>) -> PyResult<Bound<'py, PyDict>> {
-    let (bridge, basis) = detached(py, || {
-        let case = &case.get().inner;
-        let v = case.validator();
-        let bridge = core::fe::BridgeModel::build(case.spec(), &v)?;
-        let basis = core::modal::analyse_case(&bridge, case.spec(), &v)?;
-        Ok((bridge, basis))
+    let m = detached(py, || {
+        Ok(core::simulate::modes::bridge_modes(&case.get().inner)?)
     })?;
-    conv::modes_dict(py, &bridge, &basis)
+    conv::modes_dict(py, &m.bridge, &m.modal)
 }
 
 /// Runs a case (see `monorail_vbi.run`): a dict of numpy arrays and the

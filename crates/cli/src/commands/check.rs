@@ -2,8 +2,8 @@
 //! and prints a model summary.
 
 use monorail_vbi_core::case::Case;
-use monorail_vbi_core::fe::BridgeModel;
 use monorail_vbi_core::modal::ModelSummary;
+use monorail_vbi_core::simulate::modes::bridge;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `check`.
@@ -27,7 +27,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// Validates a case, builds its bridge and prints the summary.
 pub fn check_case(file: &Path, json: bool) -> anyhow::Result<()> {
     let case = Case::from_file(file)?;
-    let bridge = BridgeModel::build(case.spec(), &case.validator())?;
+    let bridge = bridge(&case)?;
     let s = ModelSummary::of(&bridge);
     if json {
         println!(

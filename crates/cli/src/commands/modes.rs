@@ -2,8 +2,8 @@
 //! kinds and effective masses.
 
 use monorail_vbi_core::case::Case;
-use monorail_vbi_core::fe::BridgeModel;
 use monorail_vbi_core::modal::{self, ModalBasis, ModelSummary};
+use monorail_vbi_core::simulate::modes::{BridgeModes, bridge_modes};
 use monorail_vbi_core::table::text::{Column, TextTable};
 use std::path::PathBuf;
 
@@ -20,9 +20,10 @@ pub struct Args {
 /// Runs `modes`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let case = Case::from_file(&args.file)?;
-    let v = case.validator();
-    let bridge = BridgeModel::build(case.spec(), &v)?;
-    let basis = modal::analyse_case(&bridge, case.spec(), &v)?;
+    let BridgeModes {
+        bridge,
+        modal: basis,
+    } = bridge_modes(&case)?;
     if args.json {
         println!("{}", modal::modes_json(&bridge, &basis));
         return Ok(());
