@@ -3,51 +3,18 @@
 
 use crate::errors::CoreError;
 use crate::grid::PyGrid;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use monorail_vbi_core::app::solver_runner::SolverRunner;
-use monorail_vbi_core::sweep::{self, CaseDone, PlanSummary, SweepObserver, SweepRows};
+use monorail_vbi_core::sweep::progress::SweepProgress;
+use monorail_vbi_core::sweep::{self, SweepRows};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use std::io::IsTerminal;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::Duration;
 
 /// How often the waiting thread looks for Ctrl-C.
 const SIGNAL_POLL: Duration = Duration::from_millis(100);
-
-/// A progress bar on stderr (hidden unless asked for and stderr is a
-/// terminal), in the CLI's format.
-struct Progress(ProgressBar);
-
-impl Progress {
-    fn new(shown: bool) -> Progress {
-        let target = if shown && std::io::stderr().is_terminal() {
-            ProgressDrawTarget::stderr()
-        } else {
-            ProgressDrawTarget::hidden()
-        };
-        let bar = ProgressBar::with_draw_target(Some(0), target);
-        if let Ok(style) = ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:30}] {pos}/{len} cases, {per_sec}, ETA {eta} {msg}",
-        ) {
-            bar.set_style(style.progress_chars("=> "));
-        }
-        Progress(bar)
-    }
-}
-
-impl SweepObserver for Progress {
-    fn planned(&self, p: &PlanSummary) {
-        self.0.set_length(p.to_run as u64);
-        self.0.reset_eta();
-    }
-
-    fn case_done(&self, _d: &CaseDone<'_>) {
-        self.0.inc(1);
-    }
-}
 
 /// Runs `run_rows` on a thread of its own while this one waits for it,
 /// checking for signals every [`SIGNAL_POLL`]: a `KeyboardInterrupt` sets
@@ -62,7 +29,7 @@ fn rows_interruptible(
 ) -> PyResult<SweepRows> {
     let runner = SolverRunner::default();
     let cancel = AtomicBool::new(false);
-    let bar = Progress::new(progress);
+    let bar = SweepProgress::new(progress);
     let (result, interrupted) = py.detach(|| {
         std::thread::scope(|s| {
             let (tx, rx) = mpsc::channel::<()>();
@@ -83,7 +50,7 @@ fn rows_interruptible(
             (worker.join(), interrupted)
         })
     });
-    bar.0.finish_and_clear();
+    bar.finish();
     if let Some(e) = interrupted {
         return Err(e);
     }

@@ -3,14 +3,13 @@
 //! sweep (`docs/sweeps.md`) and prints a table of the headline results.
 
 use super::UsageError;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use monorail_vbi_core::app::solver_runner::SolverRunner;
+use monorail_vbi_core::sweep::progress::SweepProgress;
 use monorail_vbi_core::sweep::{
     self, CaseDone, CaseRunner, Grid, McapMode, PlanSummary, Shard, SweepObserver, SweepOptions,
     SweepReport, SweepState,
 };
 use monorail_vbi_core::table::text::{Column, TextTable};
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -83,39 +82,22 @@ fn runner(name: Option<&str>) -> anyhow::Result<Box<dyn CaseRunner>> {
 
 /// The progress bar and the per-case failure lines, on stderr.
 struct Progress {
-    bar: ProgressBar,
+    bar: SweepProgress,
     quiet: bool,
 }
 
 impl Progress {
     fn new(quiet: bool) -> Progress {
-        let target = if quiet || !std::io::stderr().is_terminal() {
-            ProgressDrawTarget::hidden()
-        } else {
-            ProgressDrawTarget::stderr()
-        };
-        let bar = ProgressBar::with_draw_target(Some(0), target);
-        if let Ok(style) = ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:30}] {pos}/{len} cases, {per_sec}, ETA {eta} {msg}",
-        ) {
-            bar.set_style(style.progress_chars("=> "));
-        }
-        Progress { bar, quiet }
-    }
-
-    fn say(&self, line: &str) {
-        if self.bar.is_hidden() {
-            eprintln!("{line}");
-        } else {
-            self.bar.println(line);
+        Progress {
+            bar: SweepProgress::new(!quiet),
+            quiet,
         }
     }
 }
 
 impl SweepObserver for Progress {
     fn planned(&self, p: &PlanSummary) {
-        self.bar.set_length(p.to_run as u64);
-        self.bar.reset_eta();
+        self.bar.planned(p);
         if !self.quiet {
             let mut line = if p.in_shard == p.grid_points {
                 format!("sweep: {} cases", p.grid_points)
@@ -129,9 +111,9 @@ impl SweepObserver for Progress {
             if p.resumed > 0 {
                 line.push_str(&format!(", {} done earlier", p.resumed));
             }
-            self.say(&line);
+            self.bar.println(&line);
             if p.temporaries_removed > 0 || p.journal_cut_bytes > 0 {
-                self.say(&format!(
+                self.bar.println(&format!(
                     "resume: removed {} temporary files and {} bytes of an unfinished journal line left by a stopped run",
                     p.temporaries_removed, p.journal_cut_bytes
                 ));
@@ -140,9 +122,9 @@ impl SweepObserver for Progress {
     }
 
     fn case_done(&self, d: &CaseDone<'_>) {
-        self.bar.inc(1);
+        self.bar.case_done(d);
         if let Some(e) = d.error {
-            self.say(&format!("case {} failed: {e}", d.case_id));
+            self.bar.println(&format!("case {} failed: {e}", d.case_id));
         }
     }
 }
@@ -179,7 +161,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let progress = Progress::new(args.quiet);
     let report = sweep::run(&grid, runner.as_ref(), &options, &progress, &CANCEL)?;
-    progress.bar.finish_and_clear();
+    progress.bar.finish();
     for w in &report.warnings {
         eprintln!("warning: {w}");
     }

@@ -71,6 +71,8 @@ mod journal;
 mod manifest;
 mod options;
 mod plan;
+#[cfg(feature = "progress")]
+pub mod progress;
 mod report;
 pub mod results;
 mod rows;
