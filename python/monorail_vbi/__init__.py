@@ -26,7 +26,7 @@ from typing import Any, Dict, Union
 from . import _monorail_vbi as _native
 from ._monorail_vbi import Case, CaseError, Grid, __version__
 from ._sweep import as_grid, sweep
-from .indices import Iso2631Result, SperlingIndex, iso2631, sperling
+from .indices import ComfortColumn, ComfortCsv, Iso2631Result, SperlingIndex, comfort_csv, iso2631, sperling
 from .result import POINT_QUANTITIES, Car, Point, Result
 
 __all__ = [
@@ -46,6 +46,9 @@ __all__ = [
     "iso2631",
     "SperlingIndex",
     "Iso2631Result",
+    "comfort_csv",
+    "ComfortCsv",
+    "ComfortColumn",
 ]
 
 CaseLike = Union[Case, str, "os.PathLike[str]"]

@@ -126,6 +126,10 @@ def iso2631(acc: npt.NDArray[np.float64], fs_hz: float, weighting_name: str) -> 
     """ISO 2631-1 evaluation as JSON (see ``monorail_vbi.iso2631``)."""
     ...
 
+def comfort_csv(path: _Path, direction_name: str) -> str:
+    """Comfort indices of a CSV file as JSON (see ``monorail_vbi.comfort_csv``)."""
+    ...
+
 class Grid:
     """A parsed sweep grid: the base case and the axes (``docs/sweeps.md``).
 

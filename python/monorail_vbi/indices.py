@@ -1,9 +1,11 @@
 """Ride-comfort indices of acceleration records: :func:`sperling` and
-:func:`iso2631`, the same code the engine judges its runs with."""
+:func:`iso2631`, the same code the engine judges its runs with, and
+:func:`comfort_csv` for the records of a CSV file (``monorail-vbi comfort``)."""
 
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import dataclass
 from typing import List, Optional
 
@@ -11,7 +13,7 @@ import numpy as np
 
 from . import _monorail_vbi as _native
 
-__all__ = ["sperling", "iso2631", "SperlingIndex", "Iso2631Result"]
+__all__ = ["sperling", "iso2631", "comfort_csv", "SperlingIndex", "Iso2631Result", "ComfortColumn", "ComfortCsv"]
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,51 @@ class Iso2631Result:
     basic_method_adequate: bool
 
 
+@dataclass(frozen=True)
+class ComfortColumn:
+    """Comfort indices of one acceleration column of a CSV file (a row of
+    ``monorail-vbi comfort --json``).
+
+    Attributes
+    ----------
+    column : str
+        The column's name in the header.
+    sperling_w : float
+        Sperling index W of the whole record (see :func:`sperling`).
+    iso2631_weighted_rms_mps2 : float
+        ISO 2631-1 weighted r.m.s. a_w, m/s² (W_k vertical, W_d lateral).
+    crest_factor : float
+        Crest factor of a_w(t).
+    vdv_m_per_s1_75 : float
+        Vibration dose value, m/s^1.75.
+    max_abs_mps2 : float
+        max |a(t)| of the unweighted record, m/s².
+    """
+
+    column: str
+    sperling_w: float
+    iso2631_weighted_rms_mps2: float
+    crest_factor: float
+    vdv_m_per_s1_75: float
+    max_abs_mps2: float
+
+
+@dataclass(frozen=True)
+class ComfortCsv:
+    """The comfort indices of every acceleration column of a CSV file.
+
+    Attributes
+    ----------
+    fs_hz : float
+        Sampling rate found from the time column, Hz.
+    columns : list of ComfortColumn
+        One per acceleration column, in file order.
+    """
+
+    fs_hz: float
+    columns: List[ComfortColumn]
+
+
 def _record(acc) -> np.ndarray:
     a = np.ascontiguousarray(acc, dtype=np.float64)
     if a.ndim != 1:
@@ -141,3 +188,33 @@ def iso2631(acc_mps2, fs_hz: float, weighting: str = "Wk") -> Iso2631Result:
         positive, or ``weighting`` is unknown.
     """
     return Iso2631Result(**json.loads(_native.iso2631(_record(acc_mps2), float(fs_hz), weighting)))
+
+
+def comfort_csv(path, direction: str = "vertical") -> ComfortCsv:
+    """Comfort indices of the accelerations recorded in a CSV file, as
+    ``monorail-vbi comfort FILE --direction DIRECTION`` computes them.
+
+    The file has a header; its first column is time in seconds (uniformly
+    sampled), every other column an acceleration in m/s² (quoted names such
+    as ``"car 1"`` allowed). Each column gets the Sperling index in
+    ``direction`` and the ISO 2631-1 values with its weighting (W_k
+    vertical, W_d lateral).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The CSV file.
+    direction : {"vertical", "lateral"}
+        Direction of the accelerations.
+
+    Raises
+    ------
+    CaseError
+        The file cannot be read, a field is not a finite number (naming its
+        column and line), time is not uniformly sampled, or a record is too
+        short.
+    ValueError
+        ``direction`` is unknown.
+    """
+    d = json.loads(_native.comfort_csv(os.fspath(path), direction))
+    return ComfortCsv(d["fs_hz"], [ComfortColumn(**c) for c in d["columns"]])

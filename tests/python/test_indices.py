@@ -1,4 +1,4 @@
-"""monorail_vbi.sperling and iso2631 on user arrays.
+"""monorail_vbi.sperling and iso2631 on user arrays, and comfort_csv on a file.
 
 References: Sperling's closed form for one sinusoid, W = 0.896 (A³ F(f)/f)^0.1
 with A in cm/s² (seed 001 eq 9, F(f) of seed 001 Table 6), to 1e-9; the
@@ -7,7 +7,9 @@ ISO 2631-1:1997 Table 3 weighting factors for a_w of a sinusoid, to 2 %
 as tests/indices/iso2631.rs); and the engine's own summary, which must be
 reproduced exactly from the recorded histories."""
 
+import json
 import math
+import subprocess
 
 import numpy as np
 import pytest
@@ -100,3 +102,37 @@ def test_indices_of_recorded_histories_equal_the_summary(short_case):
 def test_bad_signals_raise_value_error(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_comfort_csv_is_the_cli_comfort_and_the_array_indices(tmp_path, cli):
+    # Two tones at 100 Hz for 20 s, written with repr so the file holds the
+    # samples exactly. References: `monorail-vbi comfort --json` on the same
+    # file (exact), and sperling/iso2631 of the same arrays at the rate found
+    # from the time column (exact: the same code on the same numbers).
+    fs = 100.0
+    a, b = sine(0.3, 2.0, fs, 20.0), sine(0.2, 8.0, fs, 20.0)
+    lines = ['time_s,"car 1",car2'] + [f"{i / fs!r},{x!r},{y!r}" for i, (x, y) in enumerate(zip(a, b))]
+    path = tmp_path / "ride.csv"
+    path.write_text("\n".join(lines) + "\n")
+    c = mv.comfort_csv(path, "lateral")
+    assert isinstance(c, mv.ComfortCsv) and c.fs_hz == pytest.approx(fs, rel=1e-12)
+    assert [col.column for col in c.columns] == ["car 1", "car2"]
+    out = subprocess.run(
+        [str(cli), "comfort", str(path), "--direction", "lateral", "--json"], capture_output=True, text=True, check=True
+    )
+    assert [mv.ComfortColumn(**r) for r in json.loads(out.stdout)] == c.columns
+    for col, acc in zip(c.columns, (a, b)):
+        assert col.sperling_w == mv.sperling(acc, c.fs_hz, "lateral").w
+        iso = mv.iso2631(acc, c.fs_hz, "Wd")
+        assert (col.iso2631_weighted_rms_mps2, col.crest_factor) == (iso.a_w_mps2, iso.crest_factor)
+        assert (col.vdv_m_per_s1_75, col.max_abs_mps2) == (iso.vdv_m_per_s1_75, iso.max_abs_mps2)
+
+
+def test_comfort_csv_names_the_bad_field(tmp_path):
+    path = tmp_path / "bad.csv"
+    path.write_text("time_s,a\n0,1\n0.1,abc\n0.2,1\n")
+    with pytest.raises(mv.CaseError) as e:
+        mv.comfort_csv(path)
+    assert e.value.path == "a (line 3)" and "finite number" in str(e.value)
+    with pytest.raises(ValueError):
+        mv.comfort_csv(path, "sideways")

@@ -253,8 +253,17 @@ fn role_name(r: PointRole) -> &'static str {
 
 /// The summary exactly as `monorail-vbi run` writes `summary.json`.
 pub fn summary_json(out: &monorail_vbi_core::simulate::summary::Summary) -> PyResult<String> {
-    serde_json::to_string_pretty(out)
-        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
+    serde_json::to_string_pretty(out).map_err(json_error)
+}
+
+/// A core result as JSON text (the Python layer builds its dataclasses
+/// from it).
+pub fn json<T: serde::Serialize>(value: &T) -> PyResult<String> {
+    serde_json::to_string(value).map_err(json_error)
+}
+
+fn json_error(e: serde_json::Error) -> PyErr {
+    pyo3::exceptions::PyRuntimeError::new_err(e.to_string())
 }
 
 /// A finished run as a dict: `summary_json` (the text of `summary.json`),

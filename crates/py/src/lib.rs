@@ -157,6 +157,15 @@ fn iso2631(
     index_json(py, acc, |a| core::indices::iso2631::iso2631(a, fs_hz, w))
 }
 
+/// Comfort indices of the acceleration columns of a CSV file as JSON (see
+/// `monorail_vbi.comfort_csv`); its problems are `CaseError`s.
+#[pyfunction]
+fn comfort_csv(py: Python<'_>, path: PathBuf, direction_name: &str) -> PyResult<String> {
+    let d = direction(direction_name)?;
+    let table = detached(py, || Ok(core::app::comfort::comfort_csv(&path, d)?))?;
+    conv::json(&table)
+}
+
 /// The compiled extension module `monorail_vbi._monorail_vbi`.
 #[pymodule]
 fn _monorail_vbi(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -170,5 +179,6 @@ fn _monorail_vbi(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(write_run_log, m)?)?;
     m.add_function(wrap_pyfunction!(sperling, m)?)?;
     m.add_function(wrap_pyfunction!(iso2631, m)?)?;
+    m.add_function(wrap_pyfunction!(comfort_csv, m)?)?;
     Ok(())
 }

@@ -15,7 +15,7 @@ use crate::table::csv::{CsvError, CsvOptions, NumericCsv, NumericTable};
 use std::path::Path;
 
 /// The comfort indices of every acceleration column of a CSV file.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ComfortCsv {
     /// Sampling rate found from the time column, Hz.
     pub fs_hz: f64,
