@@ -3,12 +3,14 @@
 //! index table, writes `DIR/summary.json` and `DIR/run.mcap`.
 
 use super::UsageError;
+use Align::{Left as L, Right as R};
 use monorail_vbi_core::app::job::{run_case, write_summary};
 use monorail_vbi_core::app::run_log::{LogLevel, RunLogOptions};
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::case::overrides::parse_value;
 use monorail_vbi_core::indices::report::render_table;
 use monorail_vbi_core::simulate::summary::Summary;
+use monorail_vbi_core::table::text::{Align, Column, TextTable};
 use std::path::PathBuf;
 
 /// What the MCAP log holds.
@@ -125,6 +127,20 @@ fn opt(v: Option<f64>, scale: f64, digits: usize) -> String {
         .unwrap_or_else(|| "-".into())
 }
 
+/// A table of fixed-width columns one space apart.
+fn fixed(columns: &[(Align, usize)]) -> TextTable {
+    TextTable::new(
+        columns
+            .iter()
+            .map(|&(align, width)| Column {
+                align,
+                width: Some(width),
+                gap: 1,
+            })
+            .collect(),
+    )
+}
+
 /// The headline responses: mid-span points and cars.
 pub fn headline(s: &Summary) -> String {
     let mut t = String::new();
@@ -139,51 +155,85 @@ pub fn headline(s: &Summary) -> String {
         "deck accelerations a_z, a_y low-pass filtered at {:.1} Hz (raw peaks in summary.json)\n",
         s.bridge_acceleration_cutoff_hz
     ));
-    t.push_str(&format!(
-        "{:<5} {:<8} {:>8} {:>11} {:>11} {:>11} {:>12} {:>12} {:>7}\n",
-        "beam",
-        "point",
-        "x [m]",
-        "w_dyn [mm]",
-        "w_stat [mm]",
-        "v_dyn [mm]",
-        "a_z [m/s²]",
-        "a_y [m/s²]",
-        "impact"
-    ));
+    let mut points = vec![
+        [
+            "beam",
+            "point",
+            "x [m]",
+            "w_dyn [mm]",
+            "w_stat [mm]",
+            "v_dyn [mm]",
+            "a_z [m/s²]",
+            "a_y [m/s²]",
+            "impact",
+        ]
+        .map(str::to_string)
+        .to_vec(),
+    ];
     // The deck accelerations judged against the limits: low-pass filtered
     // (raw peaks are in summary.json).
     for p in s.points.iter().filter(|p| p.point.ends_with("-mid")) {
-        t.push_str(&format!(
-            "{:<5} {:<8} {:>8.2} {:>11.3} {:>11.3} {:>11.3} {:>12.3} {:>12.3} {:>7}\n",
-            p.beam,
-            p.point,
-            p.x_m,
-            p.disp_vertical_max_abs_m * 1e3,
-            p.static_disp_vertical_max_abs_m * 1e3,
-            p.disp_lateral_max_abs_m * 1e3,
-            p.acc_vertical_filtered_max_abs_mps2
-                .unwrap_or(p.acc_vertical_max_abs_mps2),
-            p.acc_lateral_filtered_max_abs_mps2
-                .unwrap_or(p.acc_lateral_max_abs_mps2),
-            opt(p.impact_coefficient, 1.0, 3)
-        ));
+        points.push(vec![
+            p.beam.to_string(),
+            p.point.clone(),
+            format!("{:.2}", p.x_m),
+            format!("{:.3}", p.disp_vertical_max_abs_m * 1e3),
+            format!("{:.3}", p.static_disp_vertical_max_abs_m * 1e3),
+            format!("{:.3}", p.disp_lateral_max_abs_m * 1e3),
+            format!(
+                "{:.3}",
+                p.acc_vertical_filtered_max_abs_mps2
+                    .unwrap_or(p.acc_vertical_max_abs_mps2)
+            ),
+            format!(
+                "{:.3}",
+                p.acc_lateral_filtered_max_abs_mps2
+                    .unwrap_or(p.acc_lateral_max_abs_mps2)
+            ),
+            opt(p.impact_coefficient, 1.0, 3),
+        ]);
     }
-    t.push_str(&format!(
-        "\n{:<6} {:>12} {:>12} {:>10} {:>10} {:>12} {:>8}\n",
-        "car", "a_z [m/s²]", "a_y [m/s²]", "W_z vert", "W_z lat", "a_w,z [m/s²]", "ΔP/P"
-    ));
+    t.push_str(
+        &fixed(&[
+            (L, 5),
+            (L, 8),
+            (R, 8),
+            (R, 11),
+            (R, 11),
+            (R, 11),
+            (R, 12),
+            (R, 12),
+            (R, 7),
+        ])
+        .render(&points),
+    );
+    let mut cars = vec![
+        [
+            "car",
+            "a_z [m/s²]",
+            "a_y [m/s²]",
+            "W_z vert",
+            "W_z lat",
+            "a_w,z [m/s²]",
+            "ΔP/P",
+        ]
+        .map(str::to_string)
+        .to_vec(),
+    ];
     for c in &s.cars {
-        t.push_str(&format!(
-            "{:<6} {:>12} {:>12} {:>10} {:>10} {:>12} {:>8}\n",
-            c.car,
+        cars.push(vec![
+            c.car.clone(),
             opt(c.body_acc_vertical_max_abs_mps2, 1.0, 3),
             opt(c.body_acc_lateral_max_abs_mps2, 1.0, 3),
             opt(c.sperling_vertical, 1.0, 3),
             opt(c.sperling_lateral, 1.0, 3),
             opt(c.iso2631_vertical_weighted_rms_mps2, 1.0, 3),
             opt(c.wheel_load_reduction_max, 1.0, 3),
-        ));
+        ]);
     }
+    t.push('\n');
+    t.push_str(
+        &fixed(&[(L, 6), (R, 12), (R, 12), (R, 10), (R, 10), (R, 12), (R, 8)]).render(&cars),
+    );
     t
 }
