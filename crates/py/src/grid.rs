@@ -5,7 +5,7 @@ use crate::case::PyCase;
 use crate::conv;
 use crate::errors::CoreError;
 use monorail_vbi_core::case::{Case, CaseError};
-use monorail_vbi_core::sweep::{Grid, GridTree, SweepError};
+use monorail_vbi_core::sweep::{Grid, GridTable, GridTree, SweepError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple, PyType};
 use std::path::PathBuf;
@@ -63,7 +63,7 @@ fn node(v: &Bound<'_, PyAny>, path: &str) -> Result<GridTree, CoreError> {
 
 /// A grid dict as a grid tree, and the base case when it is given as a
 /// `Case` (a path is the `base_case` key).
-fn dict_tree(d: &Bound<'_, PyDict>) -> Result<(Vec<(String, GridTree)>, Option<Case>), CoreError> {
+fn dict_tree(d: &Bound<'_, PyDict>) -> Result<(GridTable, Option<Case>), CoreError> {
     let (mut entries, mut base) = (Vec::with_capacity(d.len()), None);
     for (k, v) in d.iter() {
         let k: String = k.extract().map_err(|_| not_str("", &k))?;

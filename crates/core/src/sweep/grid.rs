@@ -27,7 +27,7 @@ use crate::case::{Case, CaseError, Validator, deser, hash_table};
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-pub use tree::GridTree;
+pub use tree::{GridTable, GridTree};
 
 /// What [`Grid::for_each_case`] makes of a point the case's semantic checks
 /// reject: `(point index, its error)` → the value for `fold`.

@@ -56,7 +56,7 @@
 //! # Ok::<(), monorail_vbi_core::sweep::SweepError>(())
 //! ```
 //!
-//! The sweep's own tests use a test double, [`fake::FakeRunner`], compiled
+//! The sweep's own tests use a test double, `fake::FakeRunner`, compiled
 //! only in tests and with the `fake-runner` feature.
 
 mod drive;
@@ -85,7 +85,7 @@ pub use error::{InvalidPoint, SweepError};
 pub use execute::run;
 #[cfg(any(test, feature = "fake-runner"))]
 pub use fake::FakeRunner;
-pub use grid::{Axis, Grid, GridTree, MAX_CASES};
+pub use grid::{Axis, Grid, GridTable, GridTree, MAX_CASES};
 pub use options::{McapMode, SweepOptions, default_out_dir};
 pub use report::{CaseCounts, CaseDone, PlanSummary, SweepObserver, SweepReport, SweepState};
 pub use rows::{PointRow, SweepRows, run_rows};

@@ -4,11 +4,14 @@
 
 use super::is_range;
 
+/// The keys of a table of a [`GridTree`], in their order.
+pub type GridTable = Vec<(String, GridTree)>;
+
 /// A node of a grid given as a tree.
 #[derive(Debug, Clone, PartialEq)]
 pub enum GridTree {
     /// A table: its keys in their order.
-    Table(Vec<(String, GridTree)>),
+    Table(GridTable),
     /// Any other value.
     Value(toml::Value),
 }
