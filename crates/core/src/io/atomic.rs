@@ -139,10 +139,12 @@ pub fn is_temporary(name: &str) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn names(dir: &Path) -> Vec<String> {
+    /// Names of the entries of `dir`, sorted (the tests of every writer
+    /// look at what a directory holds).
+    pub(crate) fn entries(dir: &Path) -> Vec<String> {
         let mut v: Vec<String> = std::fs::read_dir(dir)
             .unwrap()
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
@@ -158,18 +160,18 @@ mod tests {
         let mut f = AtomicFile::create(&p).unwrap();
         f.write_all(b"x\n").unwrap();
         assert!(!p.exists());
-        let written = names(dir.path());
+        let written = entries(dir.path());
         assert_eq!(written.len(), 1);
         assert!(is_temporary(&written[0]), "{written:?}");
         drop(f);
         assert!(!p.exists());
-        assert!(names(dir.path()).is_empty());
+        assert!(entries(dir.path()).is_empty());
         for commit in [AtomicFile::commit, AtomicFile::commit_synced] {
             let mut f = AtomicFile::create(&p).unwrap();
             f.write_all(b"y\n").unwrap();
             commit(f).unwrap();
             assert_eq!(std::fs::read(&p).unwrap(), b"y\n");
-            assert_eq!(names(dir.path()), ["a.csv"]);
+            assert_eq!(entries(dir.path()), ["a.csv"]);
         }
         write_atomic(&p, b"z").unwrap();
         assert_eq!(std::fs::read(&p).unwrap(), b"z");

@@ -3,21 +3,12 @@
 //! `@mcap/core`) check the samples written by `tests/mcap_samples.rs`.
 
 use super::*;
+use crate::io::atomic::tests::entries;
 use crate::io::schema::{BridgePointSample, FlatLayout, bridge_point_layout};
 use std::fs;
 
 fn dir() -> tempfile::TempDir {
     tempfile::tempdir().unwrap()
-}
-
-/// Names of the entries of `d`.
-fn entries(d: &Path) -> Vec<String> {
-    let mut v: Vec<String> = fs::read_dir(d)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
 }
 
 fn two_field() -> FlatLayout {

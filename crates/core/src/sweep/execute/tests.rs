@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::case::Case;
+use crate::io::atomic::tests::entries as files_in;
 use crate::sweep::file_names::{RESULTS_CSV, RESULTS_JSONL};
 use crate::sweep::testing::Dir;
 use crate::sweep::{CaseRow, FakeRunner, Shard, default_out_dir};
@@ -26,15 +27,6 @@ fn go(grid: &Grid, runner: &dyn CaseRunner, o: &SweepOptions) -> Result<SweepRep
 
 fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
-}
-
-fn files_in(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
 }
 
 fn manifest(out: &Path) -> serde_json::Value {
