@@ -111,7 +111,7 @@ def test_comfort_csv_is_the_cli_comfort_and_the_array_indices(tmp_path, cli):
     # from the time column (exact: the same code on the same numbers).
     fs = 100.0
     a, b = sine(0.3, 2.0, fs, 20.0), sine(0.2, 8.0, fs, 20.0)
-    lines = ['time_s,"car 1",car2'] + [f"{i / fs!r},{x!r},{y!r}" for i, (x, y) in enumerate(zip(a, b))]
+    lines = ['time_s,"car 1",car2'] + [f"{i / fs!r},{float(x)!r},{float(y)!r}" for i, (x, y) in enumerate(zip(a, b))]
     path = tmp_path / "ride.csv"
     path.write_text("\n".join(lines) + "\n")
     c = mv.comfort_csv(path, "lateral")
