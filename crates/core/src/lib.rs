@@ -7,12 +7,15 @@
 //! [`modal`], [`vehicle`], [`irregularity`], [`coupling`], [`integrate`],
 //! [`indices`]) take plain, resolved inputs and know nothing of the input
 //! format; [`case`] reads the format, validates it once and builds their
-//! inputs (it depends on them, never the reverse); [`simulate`], [`io`] and
-//! [`sweep`] sit on top.
+//! inputs (it depends on them, never the reverse); [`io`] (output formats)
+//! sits beneath [`simulate`] and [`sweep`], and [`app`] (the pipelines the
+//! front ends call) on top. [`table`] (numeric CSV in, aligned text out) is
+//! a leaf every layer may use.
 //!
 //! Everything is SI inside (m, kg, s, N, rad, Pa); input keys carry their unit
 //! in their name.
 
+pub mod app;
 pub mod case;
 pub mod coupling;
 pub mod error;
@@ -24,6 +27,7 @@ pub mod irregularity;
 pub mod modal;
 pub mod simulate;
 pub mod sweep;
+pub mod table;
 pub mod vehicle;
 
 pub use error::{Error, Result};

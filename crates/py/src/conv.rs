@@ -6,9 +6,9 @@
 //! channel, as in a DataFrame.
 
 use crate::errors::CoreError;
+use monorail_vbi_core::app::job::RunOutput;
 use monorail_vbi_core::case::CaseError;
 use monorail_vbi_core::fe::BridgeModel;
-use monorail_vbi_core::io::job::RunOutput;
 use monorail_vbi_core::io::mcap::LogSummary;
 use monorail_vbi_core::modal::ModalBasis;
 use monorail_vbi_core::simulate::record::PointRole;
@@ -253,8 +253,17 @@ fn role_name(r: PointRole) -> &'static str {
 
 /// The summary exactly as `monorail-vbi run` writes `summary.json`.
 pub fn summary_json(out: &monorail_vbi_core::simulate::summary::Summary) -> PyResult<String> {
-    serde_json::to_string_pretty(out)
-        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
+    serde_json::to_string_pretty(out).map_err(json_error)
+}
+
+/// A core result as JSON text (the Python layer builds its dataclasses
+/// from it).
+pub fn json<T: serde::Serialize>(value: &T) -> PyResult<String> {
+    serde_json::to_string(value).map_err(json_error)
+}
+
+fn json_error(e: serde_json::Error) -> PyErr {
+    pyo3::exceptions::PyRuntimeError::new_err(e.to_string())
 }
 
 /// A finished run as a dict: `summary_json` (the text of `summary.json`),

@@ -14,8 +14,8 @@ mod sweep;
 use case::PyCase;
 use errors::CoreError;
 use monorail_vbi_core as core;
+use monorail_vbi_core::app::run_log::{LogLevel, RunLogOptions};
 use monorail_vbi_core::indices::{Direction, Weighting};
-use monorail_vbi_core::io::run_log::{LogLevel, RunLogOptions};
 use numpy::PyReadonlyArray1;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -35,21 +35,19 @@ where
 /// Natural modes of the bridge of a case (see `monorail_vbi.modes`).
 #[pyfunction]
 fn modes<'py>(py: Python<'py>, case: Py<PyCase>) -> PyResult<Bound<'py, PyDict>> {
-    let (bridge, basis) = detached(py, || {
-        let case = &case.get().inner;
-        let v = case.validator();
-        let bridge = core::case::build::bridge_model(case.spec(), &v)?;
-        let basis = core::case::build::modal_basis(&bridge, case.spec(), &v)?;
-        Ok((bridge, basis))
+    let m = detached(py, || {
+        Ok(core::simulate::modes::bridge_modes(&case.get().inner)?)
     })?;
-    conv::modes_dict(py, &bridge, &basis)
+    conv::modes_dict(py, &m.bridge, &m.modal)
 }
 
 /// Runs a case (see `monorail_vbi.run`): a dict of numpy arrays and the
 /// text of `summary.json`.
 #[pyfunction]
 fn run<'py>(py: Python<'py>, case: Py<PyCase>) -> PyResult<Bound<'py, PyDict>> {
-    let out = detached(py, || Ok(core::io::job::run_case(&case.get().inner, None)?))?;
+    let out = detached(py, || {
+        Ok(core::app::job::run_case(&case.get().inner, None)?)
+    })?;
     conv::run_dict(py, &out)
 }
 
@@ -84,7 +82,7 @@ fn write_run_log<'py>(
         ..RunLogOptions::default()
     };
     let out = detached(py, || {
-        Ok(core::io::job::run_case(
+        Ok(core::app::job::run_case(
             &case.get().inner,
             Some((&path, opts)),
         )?)
@@ -159,6 +157,15 @@ fn iso2631(
     index_json(py, acc, |a| core::indices::iso2631::iso2631(a, fs_hz, w))
 }
 
+/// Comfort indices of the acceleration columns of a CSV file as JSON (see
+/// `monorail_vbi.comfort_csv`); its problems are `CaseError`s.
+#[pyfunction]
+fn comfort_csv(py: Python<'_>, path: PathBuf, direction_name: &str) -> PyResult<String> {
+    let d = direction(direction_name)?;
+    let table = detached(py, || Ok(core::app::comfort::comfort_csv(&path, d)?))?;
+    conv::json(&table)
+}
+
 /// The compiled extension module `monorail_vbi._monorail_vbi`.
 #[pymodule]
 fn _monorail_vbi(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -172,5 +179,6 @@ fn _monorail_vbi(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(write_run_log, m)?)?;
     m.add_function(wrap_pyfunction!(sperling, m)?)?;
     m.add_function(wrap_pyfunction!(iso2631, m)?)?;
+    m.add_function(wrap_pyfunction!(comfort_csv, m)?)?;
     Ok(())
 }

@@ -3,12 +3,13 @@
 //! sweep (`docs/sweeps.md`) and prints a table of the headline results.
 
 use super::UsageError;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use monorail_vbi_core::app::solver_runner::SolverRunner;
+use monorail_vbi_core::sweep::progress::SweepProgress;
 use monorail_vbi_core::sweep::{
-    self, CaseDone, CaseRunner, FakeRunner, Grid, McapMode, PlanSummary, Shard, SweepObserver,
-    SweepOptions, SweepReport, SweepState,
+    self, CaseDone, CaseRunner, Grid, McapMode, PlanSummary, Shard, SweepObserver, SweepOptions,
+    SweepReport, SweepState,
 };
-use std::io::IsTerminal;
+use monorail_vbi_core::table::text::{Column, TextTable};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -42,8 +43,9 @@ pub struct Args {
     #[arg(long, short = 'q')]
     pub quiet: bool,
     /// Test only: the case runner, `fake[:sleep_ms=N,work=N]` (a
-    /// deterministic stand-in for the solver; the run log is the file named
-    /// by MONORAIL_FAKE_RUN_LOG).
+    /// deterministic stand-in for the solver, in builds with the
+    /// `fake-runner` feature; the run log is the file named by
+    /// MONORAIL_FAKE_RUN_LOG).
     #[arg(long, hide = true)]
     pub runner: Option<String>,
 }
@@ -62,56 +64,40 @@ pub struct Interrupted {
     pub total: usize,
 }
 
-/// The runner behind `--runner`.
+/// The runner behind `--runner`: the solver, or a test double (only in a
+/// build with the `fake-runner` feature, which the CLI's tests enable).
 fn runner(name: Option<&str>) -> anyhow::Result<Box<dyn CaseRunner>> {
-    match name {
-        Some(spec) => {
-            let mut fake =
-                FakeRunner::parse(spec).map_err(|m| UsageError(format!("--runner {m}")))?;
-            fake.run_log = std::env::var_os("MONORAIL_FAKE_RUN_LOG").map(PathBuf::from);
-            Ok(Box::new(fake))
-        }
-        None => Ok(Box::new(
-            monorail_vbi_core::io::sweep_runner::SolverRunner::default(),
-        )),
+    let Some(spec) = name else {
+        return Ok(Box::new(SolverRunner::default()));
+    };
+    let run_log = std::env::var_os("MONORAIL_FAKE_RUN_LOG").map(PathBuf::from);
+    match sweep::test_runner(spec, run_log) {
+        Some(r) => r.map_err(|m| UsageError(format!("--runner {m}")).into()),
+        None => Err(UsageError(format!(
+            "--runner {spec}: this build has no test runner (build with --features fake-runner)"
+        ))
+        .into()),
     }
 }
 
 /// The progress bar and the per-case failure lines, on stderr.
 struct Progress {
-    bar: ProgressBar,
+    bar: SweepProgress,
     quiet: bool,
 }
 
 impl Progress {
     fn new(quiet: bool) -> Progress {
-        let target = if quiet || !std::io::stderr().is_terminal() {
-            ProgressDrawTarget::hidden()
-        } else {
-            ProgressDrawTarget::stderr()
-        };
-        let bar = ProgressBar::with_draw_target(Some(0), target);
-        if let Ok(style) = ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:30}] {pos}/{len} cases, {per_sec}, ETA {eta} {msg}",
-        ) {
-            bar.set_style(style.progress_chars("=> "));
-        }
-        Progress { bar, quiet }
-    }
-
-    fn say(&self, line: &str) {
-        if self.bar.is_hidden() {
-            eprintln!("{line}");
-        } else {
-            self.bar.println(line);
+        Progress {
+            bar: SweepProgress::new(!quiet),
+            quiet,
         }
     }
 }
 
 impl SweepObserver for Progress {
     fn planned(&self, p: &PlanSummary) {
-        self.bar.set_length(p.to_run as u64);
-        self.bar.reset_eta();
+        self.bar.planned(p);
         if !self.quiet {
             let mut line = if p.in_shard == p.grid_points {
                 format!("sweep: {} cases", p.grid_points)
@@ -125,9 +111,9 @@ impl SweepObserver for Progress {
             if p.resumed > 0 {
                 line.push_str(&format!(", {} done earlier", p.resumed));
             }
-            self.say(&line);
+            self.bar.println(&line);
             if p.temporaries_removed > 0 || p.journal_cut_bytes > 0 {
-                self.say(&format!(
+                self.bar.println(&format!(
                     "resume: removed {} temporary files and {} bytes of an unfinished journal line left by a stopped run",
                     p.temporaries_removed, p.journal_cut_bytes
                 ));
@@ -136,9 +122,9 @@ impl SweepObserver for Progress {
     }
 
     fn case_done(&self, d: &CaseDone<'_>) {
-        self.bar.inc(1);
+        self.bar.case_done(d);
         if let Some(e) = d.error {
-            self.say(&format!("case {} failed: {e}", d.case_id));
+            self.bar.println(&format!("case {} failed: {e}", d.case_id));
         }
     }
 }
@@ -175,7 +161,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let progress = Progress::new(args.quiet);
     let report = sweep::run(&grid, runner.as_ref(), &options, &progress, &CANCEL)?;
-    progress.bar.finish_and_clear();
+    progress.bar.finish();
     for w in &report.warnings {
         eprintln!("warning: {w}");
     }
@@ -276,32 +262,20 @@ fn table<'a>(
 
 fn format_table(rows: &[Vec<String>], more: usize, path: &Path) -> String {
     let ncol = rows.first().map_or(0, Vec::len);
-    let width: Vec<usize> = (0..ncol)
-        .map(|c| rows.iter().map(|r| r[c].chars().count()).max().unwrap_or(0))
-        .collect();
-    let numeric: Vec<bool> = (0..ncol)
+    // A column whose cells are all numbers (or empty) is right-aligned.
+    let columns = (0..ncol)
         .map(|c| {
-            rows[1..]
+            let numeric = rows[1..]
                 .iter()
-                .all(|r| r[c].is_empty() || r[c].parse::<f64>().is_ok())
+                .all(|r| r[c].is_empty() || r[c].parse::<f64>().is_ok());
+            if numeric {
+                Column::right()
+            } else {
+                Column::left()
+            }
         })
         .collect();
-    let mut s = String::new();
-    for r in rows {
-        let cells: Vec<String> = r
-            .iter()
-            .enumerate()
-            .map(|(c, v)| {
-                if numeric[c] {
-                    format!("{v:>w$}", w = width[c])
-                } else {
-                    format!("{v:<w$}", w = width[c])
-                }
-            })
-            .collect();
-        s.push_str(cells.join("  ").trim_end());
-        s.push('\n');
-    }
+    let mut s = TextTable::new(columns).render(rows);
     if more > 0 {
         s.push_str(&format!("… and {more} more rows in {}\n", path.display()));
     }

@@ -22,8 +22,23 @@
 //!   sweep loses nothing and redoes nothing.
 //!
 //! ```
-//! use monorail_vbi_core::sweep::{self, FakeRunner, Grid, SweepOptions};
+//! use monorail_vbi_core::case::Case;
+//! use monorail_vbi_core::sweep::{self, CaseRow, CaseRunner, Grid, McapRequest, SweepOptions};
 //! use std::sync::atomic::AtomicBool;
+//!
+//! /// A runner that reports each case's speed (the solver's is
+//! /// `app::solver_runner::SolverRunner`).
+//! struct Speed;
+//! impl CaseRunner for Speed {
+//!     fn columns(&self, _case: &Case) -> Vec<String> {
+//!         vec!["speed_m_per_s".into()]
+//!     }
+//!     fn run(&self, case: &Case, _mcap: Option<&McapRequest>) -> Result<CaseRow, monorail_vbi_core::Error> {
+//!         let mut row = CaseRow::new();
+//!         row.push("speed_m_per_s", case.spec().train.as_ref().map(|t| t.speed_m_per_s()));
+//!         Ok(row)
+//!     }
+//! }
 //!
 //! let dir = std::env::temp_dir().join(format!("sweep-doc-{}", std::process::id()));
 //! std::fs::create_dir_all(&dir).unwrap();
@@ -32,23 +47,33 @@
 //! let grid_text = "base_case = \"base.toml\"\n[axes]\ntrain.speed_kmh = { start = 20, stop = 80, step = 20 }\n";
 //! let grid = Grid::from_toml_str(grid_text, "grid.toml", &dir)?;
 //! assert_eq!(grid.len(), 4);
-//! let options = SweepOptions::new(dir.join("out"));
-//! let report = sweep::run(&grid, &FakeRunner::default(), &options, &(), &AtomicBool::new(false))?;
+//! let options = SweepOptions { mcap: sweep::McapMode::None, ..SweepOptions::new(dir.join("out")) };
+//! let report = sweep::run(&grid, &Speed, &options, &(), &AtomicBool::new(false))?;
 //! assert_eq!(report.counts.ok, 4);
 //! let csv = std::fs::read_to_string(dir.join("out/results.csv")).unwrap();
-//! assert!(csv.starts_with("case_id,train.speed_kmh,"));
+//! assert!(csv.starts_with("case_id,train.speed_kmh,speed_m_per_s,status,error\n"));
 //! # std::fs::remove_dir_all(&dir).unwrap();
 //! # Ok::<(), monorail_vbi_core::sweep::SweepError>(())
 //! ```
+//!
+//! The sweep's own tests use a test double, `fake::FakeRunner`, compiled
+//! only in tests and with the `fake-runner` feature.
 
+mod drive;
+mod error;
 mod execute;
 mod expand;
-#[doc(hidden)]
+#[cfg(any(test, feature = "fake-runner"))]
 pub mod fake;
 mod files;
 pub mod grid;
 mod journal;
 mod manifest;
+mod options;
+mod plan;
+#[cfg(feature = "progress")]
+pub mod progress;
+mod report;
 pub mod results;
 mod rows;
 pub mod runner;
@@ -56,18 +81,42 @@ pub mod shard;
 #[cfg(test)]
 mod testing;
 
-pub use execute::{
-    CaseCounts, CaseDone, McapMode, PlanSummary, SweepObserver, SweepOptions, SweepReport,
-    SweepState, default_out_dir, run,
-};
+pub use error::{InvalidPoint, SweepError};
+pub use execute::run;
+#[cfg(any(test, feature = "fake-runner"))]
 pub use fake::FakeRunner;
-pub use grid::{Axis, Grid, MAX_CASES};
+pub use grid::{Axis, Grid, GridTable, GridTree, MAX_CASES};
+pub use options::{McapMode, SweepOptions, default_out_dir};
+pub use report::{CaseCounts, CaseDone, PlanSummary, SweepObserver, SweepReport, SweepState};
 pub use rows::{PointRow, SweepRows, run_rows};
 
 pub use runner::{CaseRow, CaseRunner, McapLevel, McapRequest, RowValue};
 pub use shard::Shard;
 
-use crate::case::CaseError;
+use std::path::PathBuf;
+
+/// The sweep's test double named by `spec` (`fake[:sleep_ms=N,work=N]`,
+/// see `sweep::fake`), appending each case's input hash to `run_log` when
+/// given: what the CLI's hidden `sweep --runner` runs. `None` in a build
+/// without the `fake-runner` feature: a release build has no test double.
+#[doc(hidden)]
+pub fn test_runner(
+    spec: &str,
+    run_log: Option<PathBuf>,
+) -> Option<Result<Box<dyn CaseRunner>, String>> {
+    #[cfg(any(test, feature = "fake-runner"))]
+    {
+        Some(
+            FakeRunner::parse(spec)
+                .map(|r| Box::new(FakeRunner { run_log, ..r }) as Box<dyn CaseRunner>),
+        )
+    }
+    #[cfg(not(any(test, feature = "fake-runner")))]
+    {
+        let _ = (spec, run_log);
+        None
+    }
+}
 
 /// Names of the files a sweep writes in its output directory.
 pub mod file_names {
@@ -82,123 +131,4 @@ pub mod file_names {
     pub const JOURNAL: &str = "journal.jsonl";
     /// Directory of the per-case MCAP files (`cases/<case_id>.mcap`).
     pub const CASES_DIR: &str = "cases";
-}
-
-/// Errors of a sweep. Grid and output-directory problems are the user's
-/// input ([`SweepError::is_input_error`]); a failing *case* is not an
-/// error of the sweep but a row with status `failed`.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum SweepError {
-    /// The grid file is invalid (syntax, unknown key, bad axis or zip
-    /// group); names the grid file and the key path.
-    #[error(transparent)]
-    Grid(CaseError),
-    /// A grid point that the base case rejects (unknown key path, wrong
-    /// type, value out of range), found before anything runs.
-    #[error(transparent)]
-    Point(Box<InvalidPoint>),
-    /// The output directory cannot be used (it holds another sweep and
-    /// `resume` is off, or it is not a directory).
-    #[error("--out {path}: {reason}")]
-    OutDir {
-        /// The directory.
-        path: String,
-        /// Why.
-        reason: String,
-    },
-    /// An output file cannot be written or read back.
-    #[error("{path}: {message}")]
-    Io {
-        /// The file.
-        path: String,
-        /// What went wrong.
-        message: String,
-    },
-    /// The runner's columns clash with the sweep's own (`case_id`,
-    /// `status`, `error`, an axis key).
-    #[error("the runner's column `{name}` clashes with {with}")]
-    ColumnClash {
-        /// The column name.
-        name: String,
-        /// What it clashes with.
-        with: String,
-    },
-    /// The thread pool cannot be built.
-    #[error("cannot start {jobs} worker threads: {message}")]
-    Pool {
-        /// Requested threads.
-        jobs: usize,
-        /// The operating system's message.
-        message: String,
-    },
-}
-
-/// A grid point that the base case rejects; see [`SweepError::Point`].
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{}", self.message())]
-pub struct InvalidPoint {
-    /// Grid file label.
-    pub grid: String,
-    /// The axis the error is about (`None` when it is at another key,
-    /// e.g. one that two axes' values make inconsistent).
-    pub axis: Option<String>,
-    /// That axis's value at this point.
-    pub value: Option<String>,
-    /// The other overrides of this point (`key = value, ...`).
-    pub others: String,
-    /// Zero-based index of the point in expansion order.
-    pub index: usize,
-    /// Number of grid points.
-    pub count: usize,
-    /// How many grid points are invalid in all.
-    pub invalid_points: usize,
-    /// What the case loader said (part of this error's message, so not
-    /// a separate `source()`).
-    pub error: CaseError,
-}
-
-impl InvalidPoint {
-    fn message(&self) -> String {
-        let count = self.count;
-        let point = format!("grid point {} of {count}", self.index + 1);
-        let head = match (&self.axis, &self.value) {
-            (Some(a), Some(v)) if self.others.is_empty() => format!("axis `{a}` = {v} ({point})"),
-            (Some(a), Some(v)) => format!("axis `{a}` = {v} ({point}, with {})", self.others),
-            _ => format!("{point} ({})", self.others),
-        };
-        let more = if self.invalid_points > 1 {
-            format!(
-                " ({} of the {count} grid points are invalid; this is the first)",
-                self.invalid_points
-            )
-        } else {
-            String::new()
-        };
-        format!("{}: {head}: {}{more}", self.grid, self.error)
-    }
-}
-
-impl SweepError {
-    /// Whether the error is the user's input (grid, a grid point, the output
-    /// directory): exit status 2.
-    pub fn is_input_error(&self) -> bool {
-        matches!(
-            self,
-            SweepError::Grid(_) | SweepError::Point(_) | SweepError::OutDir { .. }
-        )
-    }
-
-    pub(crate) fn io(path: &std::path::Path, e: impl std::fmt::Display) -> Self {
-        SweepError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        }
-    }
-}
-
-impl From<CaseError> for SweepError {
-    fn from(e: CaseError) -> Self {
-        SweepError::Grid(e)
-    }
 }

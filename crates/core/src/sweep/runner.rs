@@ -1,6 +1,6 @@
 //! The interface between a sweep and whatever computes one case: the
-//! coupled solver (`simulate`) in production, [`super::FakeRunner`] in the
-//! sweep's own tests.
+//! coupled solver (`app::solver_runner`) in production, a test double
+//! (`sweep::fake`) in the sweep's own tests.
 
 use crate::case::Case;
 use std::path::PathBuf;
@@ -9,7 +9,7 @@ use std::path::PathBuf;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum McapLevel {
     /// The resolved case (metadata and TOML attachment) and the `/indices`
-    /// summary (`io::run_log::LogLevel::Summary`): a few kilobytes, so a
+    /// summary (`app::run_log::LogLevel::Summary`): a few kilobytes, so a
     /// large sweep can keep one per case.
     Summary,
     /// Also every time history and the `/scene` (`LogLevel::Full`), for the
