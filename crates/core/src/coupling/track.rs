@@ -365,6 +365,16 @@ impl TrackModes {
 
     /// ψ and ∂ψ/∂x of every mode for a contact at `x` on `beam` (see module
     /// docs). Returns `false` (and zeros) off the bridge.
+    ///
+    /// At a span joint or a bridge end ψ may have a kink (the beam-end
+    /// rotations of two simply supported spans) or a step (elastic bearings,
+    /// a pier-borne end next to rigid ground). ∂ψ/∂x is then the one-sided
+    /// derivative of the surface the point lies on — the span starting at a
+    /// joint, zero on the ground — so the contact rate v ∂ψ/∂x of a point
+    /// contact jumps by v[∂ψ/∂x] there (a finite force step c v [∂ψ/∂x]ᵀq on
+    /// a damped tyre), and a step [ψ] contributes no distributional term
+    /// v[ψ]δ(x − x_j): a point contact gets no impulse (velocity kick) at a
+    /// joint, only the force step k[ψ]ᵀq of its spring.
     pub fn contact(
         &self,
         beam: usize,
@@ -477,10 +487,18 @@ impl TrackModes {
     /// ψ and ∂ψ/∂x of a tyre whose contact patch of length `2 half_m` is
     /// centred at `x`: the patch average ψ̄ = (Ψ(x+h) − Ψ(x−h)) / 2h of the
     /// point values (Ψ the integral along the beam), whose derivative is
-    /// exactly (ψ(x+h) − ψ(x−h)) / 2h. Unlike a point contact, the averaged
-    /// ψ̄ has a continuous slope across nodes and span joints, so crossing a
-    /// joint does not kick the contact rate. `work` needs 2 n_modes values.
-    /// Returns whether any part of the patch is on the bridge.
+    /// exactly (ψ(x+h) − ψ(x−h)) / 2h. Each part of a patch that straddles
+    /// a joint is averaged over the span it lies on (Ψ integrates span by
+    /// span), and the part beyond a bridge end over the rigid ground (ψ = 0).
+    /// Where ψ is continuous (kinks at joints and nodes), ψ̄ has a continuous
+    /// slope, so crossing does not jump the contact rate. Where ψ has a step
+    /// [ψ] (a displaced beam end next to the ground, two elastic bearings
+    /// compressed differently), ψ̄ ramps over the patch length and its slope
+    /// is [ψ]/2h while an edge of the patch is beyond the step: a damped tyre
+    /// feels c v [ψ]ᵀq / 2h for the time 2h/v the patch takes to cross — the
+    /// impulse c [ψ]ᵀq of a real step, spread over the patch. `work` needs
+    /// 2 n_modes values. Returns whether any part of the patch is on the
+    /// bridge.
     #[allow(clippy::too_many_arguments)]
     pub fn contact_patch(
         &self,
@@ -678,6 +696,193 @@ mod tests {
             assert!((work - psi[0]).abs() < 1e-15, "{x}: {work} vs {}", psi[0]);
         }
         assert!(tm.load_weights(0, 6.1, &p).is_none());
+    }
+
+    /// Two spans meeting at x = 10 with linear vertical fields that differ
+    /// at the joint: u_z = 1 + 0.1 x on [0, 10], u_z = 3 − 0.2 (x − 10) on
+    /// [10, 20] (a step of 1 and a kink at the joint, a step of 1 at x = 20
+    /// and of 1 at x = 0 to the ground). Hermite interpolation is exact for
+    /// linear fields, so every value below is a hand calculation.
+    fn stepped_spans() -> TrackModes {
+        let span = |x0: f64, f: &dyn Fn(f64) -> (f64, f64)| {
+            let x_m: Vec<f64> = (0..=4).map(|i| x0 + 2.5 * i as f64).collect();
+            let values = x_m
+                .iter()
+                .flat_map(|&x| {
+                    let (w, dw) = f(x);
+                    // (u_y, θ_z, u_z, θ_y = −∂u_z/∂x, θ_x)
+                    [0.0, 0.0, w, -dw, 0.0]
+                })
+                .collect();
+            SpanTable {
+                x_m,
+                values,
+                nodes: vec![],
+            }
+        };
+        TrackModes::new(
+            1,
+            vec![vec![
+                span(0.0, &|x| (1.0 + 0.1 * x, 0.1)),
+                span(10.0, &|x| (3.0 - 0.2 * (x - 10.0), -0.2)),
+            ]],
+        )
+        .unwrap()
+    }
+
+    fn patch(tm: &TrackModes, x: f64, h: f64) -> (f64, f64) {
+        let (mut psi, mut dpsi, mut work) = ([0.0], [0.0], [0.0; 2]);
+        tm.contact_patch(
+            0,
+            x,
+            h,
+            &SectionPoint::VERTICAL,
+            &mut psi,
+            &mut dpsi,
+            &mut work,
+        );
+        (psi[0], dpsi[0])
+    }
+
+    #[test]
+    fn a_patch_straddling_a_joint_averages_each_part_over_its_own_span() {
+        // Hand calculation, h = 0.1 m (0.2 m patch): ∫(1 + 0.1x) dx over
+        // [a, b] = (b − a) + 0.05(b² − a²); ∫(3 − 0.2(x − 10)) dx =
+        // 3(b − a) − 0.1((b − 10)² − (a − 10)²).
+        let tm = stepped_spans();
+        let h = 0.1;
+        let ia = |a: f64, b: f64| (b - a) + 0.05 * (b * b - a * a);
+        let ib =
+            |a: f64, b: f64| 3.0 * (b - a) - 0.1 * ((b - 10.0f64).powi(2) - (a - 10.0f64).powi(2));
+        for &c in &[9.93, 9.97, 10.0, 10.04, 10.09] {
+            let want = (ia(c - h, 10.0) + ib(10.0, c + h)) / (2.0 * h);
+            let (psi, dpsi) = patch(&tm, c, h);
+            assert!((psi - want).abs() < 1e-13, "{c}: {psi} vs {want}");
+            // Slope: (ψ(c + h) − ψ(c − h)) / 2h, each end on its own span.
+            let want_d = ((3.0 - 0.2 * (c + h - 10.0)) - (1.0 + 0.1 * (c - h))) / (2.0 * h);
+            assert!((dpsi - want_d).abs() < 1e-12, "{c}: {dpsi} vs {want_d}");
+        }
+        // Half on each span: the mean of the two half-patch means,
+        // (1.995 + 2.99) / 2.
+        assert!((patch(&tm, 10.0, h).0 - 2.4925).abs() < 1e-13);
+        // Half on the last span, half on the ground: half the mean over
+        // [19.9, 20] of 1.01, i.e. 0.505; the slope is (0 − 1.02)/0.2.
+        let (psi, dpsi) = patch(&tm, 20.0, h);
+        assert!((psi - 0.505).abs() < 1e-13, "{psi}");
+        assert!((dpsi + 5.1).abs() < 1e-12, "{dpsi}");
+        // Entering from the ground at x = 0: a quarter on the beam.
+        let (psi, _) = patch(&tm, -0.05, h);
+        assert!((psi - ia(0.0, 0.05) / (2.0 * h)).abs() < 1e-13, "{psi}");
+    }
+
+    /// The force of a tyre (preload P, stiffness k, damping c) on a body
+    /// held still, riding at speed v over a frozen bridge state q = 1: the
+    /// coupled stepper's F = P + k ψ̄ᵀq + c v ψ̄′ᵀq.
+    fn frozen_force(tm: &TrackModes, x: f64, h: f64) -> f64 {
+        let (p, k, c, v) = (5000.0, 1.0e6, 2.0e4, 16.0);
+        let (psi, dpsi) = if h > 0.0 {
+            patch(tm, x, h)
+        } else {
+            let (mut a, mut b) = ([0.0], [0.0]);
+            tm.contact(0, x, &SectionPoint::VERTICAL, &mut a, &mut b);
+            (a[0], b[0])
+        };
+        p + k * psi * 1e-3 + c * v * dpsi * 1e-3
+    }
+
+    #[test]
+    fn patch_force_is_continuous_where_the_surface_is_and_steps_only_at_a_step() {
+        // A continuous surface with kinks (0 → 0.1 at x = 0, 0.1 → −0.1 at
+        // the joint, −0.1 → 0 at x = 20): the patch force is continuous,
+        // with |dF/dx| ≤ k max|ψ′| + c v max|ψ′(x+h) − ψ′(x−h)|/2h =
+        // (k·0.1 + c v·0.2/2h) q, while a point contact's force steps by
+        // c v [∂ψ/∂x] q at every kink, with no impulse.
+        let tm = {
+            let span = |x0: f64, f: &dyn Fn(f64) -> (f64, f64)| {
+                let x_m: Vec<f64> = (0..=4).map(|i| x0 + 2.5 * i as f64).collect();
+                let values = x_m
+                    .iter()
+                    .flat_map(|&x| {
+                        let (w, dw) = f(x);
+                        [0.0, 0.0, w, -dw, 0.0]
+                    })
+                    .collect();
+                SpanTable {
+                    x_m,
+                    values,
+                    nodes: vec![],
+                }
+            };
+            TrackModes::new(
+                1,
+                vec![vec![
+                    span(0.0, &|x| (0.1 * x, 0.1)),
+                    span(10.0, &|x| (1.0 - 0.1 * (x - 10.0), -0.1)),
+                ]],
+            )
+            .unwrap()
+        };
+        let h = 0.1;
+        let (k, c, v) = (1.0e6, 2.0e4, 16.0);
+        let lipschitz = (k * 0.1 + c * v * 0.2 / (2.0 * h)) * 1e-3;
+        let e = 1e-4;
+        let mut x = -0.5;
+        while x < 20.5 {
+            let jump = (frozen_force(&tm, x + e, h) - frozen_force(&tm, x, h)).abs();
+            assert!(
+                jump <= lipschitz * e * (1.0 + 1e-9),
+                "patch force jumps {jump} N at {x}"
+            );
+            x += 0.0137;
+        }
+        // Point contact: a step of c v [∂ψ/∂x] q at each kink (q = 1 mm).
+        for (xk, dslope) in [(0.0, 0.1), (10.0, -0.2), (20.0, 0.1)] {
+            let step = frozen_force(&tm, xk + 1e-9, 0.0) - frozen_force(&tm, xk - 1e-9, 0.0);
+            let want = c * v * dslope * 1e-3;
+            assert!((step - want).abs() < 1e-3, "kink at {xk}: {step} vs {want}");
+        }
+        // A step of the surface (the stepped spans: [ψ] = +1 at x = 0, +1 at
+        // the joint, −1 at x = 20): a patch's stiffness part stays
+        // continuous and its damping part steps by +c v [ψ] q / 2h when the
+        // leading edge passes the step and back by as much when the
+        // trailing edge does; a point contact's force steps by k [ψ] q.
+        let tm = stepped_spans();
+        for (xs, dpsi) in [(0.0, 1.0), (10.0, 1.0), (20.0, -1.0)] {
+            for (xe, sign) in [(xs - h, 1.0), (xs + h, -1.0)] {
+                let step = frozen_force(&tm, xe + 1e-9, h) - frozen_force(&tm, xe - 1e-9, h);
+                let want = sign * c * v * dpsi / (2.0 * h) * 1e-3;
+                assert!(
+                    (step - want).abs() < 1e-2,
+                    "step at {xs}, edge at {xe}: {step} vs {want}"
+                );
+            }
+            let step = frozen_force(&tm, xs + 1e-9, 0.0) - frozen_force(&tm, xs - 1e-9, 0.0);
+            // The kink at the step adds c v [∂ψ/∂x] q.
+            let kink = match xs {
+                0.0 => 0.1,
+                10.0 => -0.3,
+                _ => 0.2,
+            };
+            let want = (k * dpsi + c * v * kink) * 1e-3;
+            assert!(
+                (step - want).abs() < 1e-2,
+                "point contact at {xs}: {step} vs {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_point_at_a_joint_takes_the_slope_of_the_span_it_enters() {
+        let tm = stepped_spans();
+        let (mut psi, mut dpsi) = ([0.0], [0.0]);
+        let p = SectionPoint::VERTICAL;
+        assert!(tm.contact(0, 10.0, &p, &mut psi, &mut dpsi));
+        assert!((psi[0] - 3.0).abs() < 1e-14 && (dpsi[0] + 0.2).abs() < 1e-14);
+        tm.contact(0, 10.0 - 1e-12, &p, &mut psi, &mut dpsi);
+        assert!((psi[0] - 2.0).abs() < 1e-10 && (dpsi[0] - 0.1).abs() < 1e-12);
+        // On the ground beyond the end: zero value and slope.
+        assert!(!tm.contact(0, 20.0 + 1e-12, &p, &mut psi, &mut dpsi));
+        assert_eq!((psi[0], dpsi[0]), (0.0, 0.0));
     }
 
     #[test]
