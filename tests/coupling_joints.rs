@@ -7,13 +7,13 @@
 //! at both bridge ends that the patch's damper feels as c v [ψ]/L_p:
 //! docs/model.md, "Joints and bridge ends".)
 
+use monorail_vbi_core::app::job::run_case;
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::case::overrides::parse_value;
 use monorail_vbi_core::coupling::{SectionPoint, Smooth, SpanTable, TrackModes};
 use monorail_vbi_core::integrate::coupled::{
     BridgeHistory, CarBlock, ContactSpec, CoupledStepper, CoupledSystem, ModalBlock,
 };
-use monorail_vbi_core::io::job::run_case;
 use monorail_vbi_core::irregularity::TrackPath;
 use monorail_vbi_core::simulate::prepare::Prepared;
 use monorail_vbi_verification::case_path;
