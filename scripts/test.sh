@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # The project's whole test suite, as CI runs it:
-#   1. builds the wheel into a fresh virtualenv (pip install ., maturin backend),
-#   2. runs the Rust tests (cargo test --workspace), which leave MCAP samples
-#      in $MONORAIL_MCAP_SAMPLES,
-#   3. reads every MCAP sample with Foxglove's reader (@mcap/core, Node),
-#   4. runs pytest against the installed wheel (including the Python `mcap`
+#   1. the gates: formatting (cargo fmt --check), lints (clippy, warnings are
+#      errors; missing_docs is a workspace lint), the API docs (rustdoc,
+#      warnings are errors: broken links fail),
+#   2. builds the wheel into a fresh virtualenv (pip install ., maturin backend)
+#      and checks the extension's type stubs against it (mypy stubtest),
+#   3. runs the Rust tests (cargo test --workspace), which leave MCAP samples
+#      in $MONORAIL_MCAP_SAMPLES, and builds the benches (cargo bench --no-run),
+#   4. reads every MCAP sample with Foxglove's reader (@mcap/core, Node),
+#   5. runs pytest against the installed wheel (including the Python `mcap`
 #      reader on the same samples).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +22,14 @@ for tool in node npm; do
         exit 1
     fi
 done
+
+# Cheap gates first: a formatting slip fails in seconds, not after the build.
+echo "==> cargo fmt --all --check"
+cargo fmt --all --check
+echo "==> cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets -- -D warnings
+echo "==> cargo doc --workspace --no-deps (RUSTDOCFLAGS=-D warnings)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 
 # Where the Rust tests leave MCAP files for the two independent readers;
 # old samples (and temporaries of killed runs) are removed first so that only
@@ -40,8 +52,20 @@ python -m pip install --quiet --upgrade pip
 echo "==> building and installing the wheel (pip install .[test])"
 python -m pip install --quiet ".[test]"
 
+# The stubs (python/monorail_vbi/_monorail_vbi.pyi) against the compiled
+# module as installed: every name, signature and default. Run outside the
+# source tree so that the installed package is the one imported; mypy's
+# cache goes to the throwaway virtualenv.
+echo "==> mypy stubtest monorail_vbi._monorail_vbi (against the installed wheel)"
+(cd "$VENV" && python -m mypy.stubtest monorail_vbi._monorail_vbi)
+
 echo "==> cargo test --workspace"
 cargo test --workspace
+
+# The benches build (criterion, bench profile); running them is
+# scripts/bench*.sh's job, not CI's.
+echo "==> cargo bench --workspace --no-run"
+cargo bench --workspace --no-run
 
 echo "==> MCAP samples read by Foxglove's reader (@mcap/core, tests/node)"
 (cd "$ROOT/tests/node" && npm ci --no-audit --no-fund --loglevel=error)

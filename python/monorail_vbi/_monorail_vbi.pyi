@@ -7,10 +7,24 @@ layer wraps (use those: ``monorail_vbi.run``, ``monorail_vbi.sperling``, …).
 
 import os
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Optional, Tuple, Union
+from typing import Any, Iterable, Mapping, Optional, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
+
+__all__ = [
+    "__version__",
+    "CaseError",
+    "Case",
+    "Grid",
+    "sweep_rows",
+    "modes",
+    "run",
+    "write_run_log",
+    "sperling",
+    "iso2631",
+    "comfort_csv",
+]
 
 __version__: str
 
@@ -36,6 +50,7 @@ class CaseError(ValueError):
     path: Optional[str]
     detail: str
 
+@final
 class Case:
     """A validated case: the typed spec and its resolved TOML tree
     (``train.vehicle_file`` inlined as ``[vehicle]``, data-file paths made
@@ -46,7 +61,7 @@ class Case:
     ``Case(text, label, base_dir)`` is :meth:`from_toml_str`.
     """
 
-    def __init__(self, text: str, label: str = "<string>", base_dir: Optional[_Path] = None) -> None: ...
+    def __new__(cls, text: str, label: str = "<string>", base_dir: Optional[_Path] = None) -> "Case": ...
     @classmethod
     def from_toml(cls, path: _Path) -> "Case":
         """Reads, resolves and validates a case file; the path as given is the
@@ -97,7 +112,7 @@ class Case:
         """The case title (may be empty)."""
         ...
     def __reduce__(self) -> Tuple[Any, Tuple[str, str, Path]]: ...
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other: object, /) -> bool:
         """Same resolved tree, label and base directory."""
         ...
     def __hash__(self) -> int: ...
@@ -130,6 +145,7 @@ def comfort_csv(path: _Path, direction_name: str) -> str:
     """Comfort indices of a CSV file as JSON (see ``monorail_vbi.comfort_csv``)."""
     ...
 
+@final
 class Grid:
     """A parsed sweep grid: the base case and the axes (``docs/sweeps.md``).
 
@@ -138,13 +154,13 @@ class Grid:
     ``Grid(text, label, base_dir, base_case)`` is :meth:`from_toml_str`.
     """
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         text: str,
         label: str = "<string>",
         base_dir: Optional[_Path] = None,
         base_case: Optional[Case] = None,
-    ) -> None: ...
+    ) -> "Grid": ...
     @classmethod
     def from_toml(cls, path: _Path) -> "Grid":
         """Reads a grid file; its ``base_case`` is read relative to it.

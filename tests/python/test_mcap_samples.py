@@ -27,7 +27,7 @@ def test_there_are_samples_to_check():
     # Fail loudly: an empty directory must not pass as "all files valid".
     assert FILES, (
         f"no MCAP samples in {SAMPLES}: run `cargo test -p monorail-vbi-verification "
-        "--test mcap_samples` first (scripts/test.sh does)"
+        "--test verification mcap_samples::` first (scripts/test.sh does)"
     )
 
 

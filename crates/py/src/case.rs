@@ -9,9 +9,6 @@ use pyo3::types::{PyTuple, PyType};
 use std::hash::{Hash, Hasher};
 use std::path::PathBuf;
 
-/// Label of a case given as text without one.
-const STRING_LABEL: &str = "<string>";
-
 /// A validated case: the typed spec and its resolved TOML tree
 /// (`train.vehicle_file` inlined as `[vehicle]`, data-file paths made
 /// absolute). Immutable: `with_overrides` returns a new case.
@@ -38,8 +35,10 @@ fn base_dir_or_cwd(base_dir: Option<PathBuf>) -> PathBuf {
 impl PyCase {
     /// `Case(text, label="<string>", base_dir=None)`: the same as
     /// `Case.from_toml_str`; unpickling calls it.
+    // Literal defaults (not a const), so that the text signature, `help()`
+    // and the stub check see "<string>".
     #[new]
-    #[pyo3(signature = (text, label = STRING_LABEL, base_dir = None))]
+    #[pyo3(signature = (text, label = "<string>", base_dir = None))]
     fn new(text: &str, label: &str, base_dir: Option<PathBuf>) -> PyResult<Self> {
         let inner =
             Case::from_toml_str(text, label, base_dir_or_cwd(base_dir)).map_err(CoreError::from)?;
@@ -60,7 +59,7 @@ impl PyCase {
     /// `base_dir` (default: the current directory); `label` names the
     /// source in error messages and in `summary.json`.
     #[classmethod]
-    #[pyo3(signature = (text, label = STRING_LABEL, base_dir = None))]
+    #[pyo3(signature = (text, label = "<string>", base_dir = None))]
     fn from_toml_str(
         _cls: &Bound<'_, PyType>,
         text: &str,

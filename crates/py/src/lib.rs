@@ -1,6 +1,6 @@
 //! Python bindings: a thin shell over `monorail-vbi-core`. Types are
 //! converted in `conv`, errors mapped once in `errors`, and every long call
-//! releases the GIL through [`detached`]. No thread pool is built at import:
+//! releases the GIL through `detached`. No thread pool is built at import:
 //! rayon pools do not survive `fork`, so a pool is built per sweep call.
 //!
 //! The public API and its docstrings live in `python/monorail_vbi/`.

@@ -24,6 +24,8 @@ pub struct Args {
     /// grid); one without, or with an option given, a preview range: from
     /// −100 m (the bridge with 100 m on either side; with method
     /// "trig-series" the same values as the run's on shared nodes).
+    // The doc comment is clap's help text: its brackets are literal.
+    #[allow(rustdoc::broken_intra_doc_links)]
     #[arg(long, allow_hyphen_values = true)]
     pub x_start_m: Option<f64>,
     /// Length of the range, m. Default: total bridge length (sum of

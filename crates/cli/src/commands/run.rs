@@ -31,6 +31,8 @@ pub struct Args {
     pub file: PathBuf,
     /// Override a key by its dotted path, e.g. `--set train.speed_kmh=80`
     /// (the value is TOML: numbers, "strings" or bare words, [arrays]).
+    // The doc comment is clap's help text: its brackets are literal.
+    #[allow(rustdoc::broken_intra_doc_links)]
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
     /// Directory for summary.json and run.mcap (created if missing).

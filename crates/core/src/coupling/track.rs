@@ -251,7 +251,7 @@ impl TrackModes {
 
     /// Generalized nodal weights of a unit force along `point`'s normal at
     /// `x` on `beam` — the transpose of the interpolation, so that a load
-    /// vector f with f[dof] += F·w does the same virtual work as the point
+    /// vector f with f\[dof\] += F·w does the same virtual work as the point
     /// force. `None` off the bridge or without FE node numbers.
     pub fn load_weights(
         &self,
@@ -371,10 +371,10 @@ impl TrackModes {
     /// a pier-borne end next to rigid ground). ∂ψ/∂x is then the one-sided
     /// derivative of the surface the point lies on — the span starting at a
     /// joint, zero on the ground — so the contact rate v ∂ψ/∂x of a point
-    /// contact jumps by v[∂ψ/∂x] there (a finite force step c v [∂ψ/∂x]ᵀq on
-    /// a damped tyre), and a step [ψ] contributes no distributional term
-    /// v[ψ]δ(x − x_j): a point contact gets no impulse (velocity kick) at a
-    /// joint, only the force step k[ψ]ᵀq of its spring.
+    /// contact jumps by v\[∂ψ/∂x\] there (a finite force step c v \[∂ψ/∂x\]ᵀq on
+    /// a damped tyre), and a step \[ψ\] contributes no distributional term
+    /// v\[ψ\]δ(x − x_j): a point contact gets no impulse (velocity kick) at a
+    /// joint, only the force step k\[ψ\]ᵀq of its spring.
     pub fn contact(
         &self,
         beam: usize,
@@ -492,11 +492,11 @@ impl TrackModes {
     /// span), and the part beyond a bridge end over the rigid ground (ψ = 0).
     /// Where ψ is continuous (kinks at joints and nodes), ψ̄ has a continuous
     /// slope, so crossing does not jump the contact rate. Where ψ has a step
-    /// [ψ] (a displaced beam end next to the ground, two elastic bearings
+    /// \[ψ\] (a displaced beam end next to the ground, two elastic bearings
     /// compressed differently), ψ̄ ramps over the patch length and its slope
-    /// is [ψ]/2h while an edge of the patch is beyond the step: a damped tyre
-    /// feels c v [ψ]ᵀq / 2h for the time 2h/v the patch takes to cross — the
-    /// impulse c [ψ]ᵀq of a real step, spread over the patch. `work` needs
+    /// is \[ψ\]/2h while an edge of the patch is beyond the step: a damped tyre
+    /// feels c v \[ψ\]ᵀq / 2h for the time 2h/v the patch takes to cross — the
+    /// impulse c \[ψ\]ᵀq of a real step, spread over the patch. `work` needs
     /// 2 n_modes values. Returns whether any part of the patch is on the
     /// bridge.
     #[allow(clippy::too_many_arguments)]

@@ -3,7 +3,7 @@
 //! A local frame is a rotation R whose rows are the local axes (e_x, e_y,
 //! e_z) in global coordinates: local = R · global. A rigid offset r from a
 //! node to a point P moves P by u_P = u_n + θ_n × r (small rotations), i.e.
-//! [u_P; θ_P] = E(r) [u_n; θ_n] with E(r) = [I −[r]×; 0 I].
+//! \[u_P; θ_P\] = E(r) \[u_n; θ_n\] with E(r) = \[I −\[r\]×; 0 I\].
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
@@ -30,7 +30,7 @@ pub fn member_frame(axis: Vec3) -> Matrix3<f64> {
     Matrix3::from_rows(&[ex.transpose(), ey.transpose(), ez.transpose()])
 }
 
-/// Skew matrix [r]× with [r]× a = r × a.
+/// Skew matrix \[r\]× with \[r\]× a = r × a.
 pub fn skew(r: &Vec3) -> Matrix3<f64> {
     Matrix3::new(0.0, -r.z, r.y, r.z, 0.0, -r.x, -r.y, r.x, 0.0)
 }

@@ -155,7 +155,7 @@ impl SpringElement {
         relative_map(&self.a, self.b.as_ref(), &self.frame)
     }
 
-    /// Element stiffness on [`Self::dofs`] (Bᵀ diag(k) B).
+    /// Element stiffness on its full DOFs (6 or 12, returned first): Bᵀ diag(k) B.
     pub fn stiffness_matrix(&self) -> (Vec<usize>, SMatrix<f64, 12, 12>) {
         let (dofs, b) = self.kinematics();
         let k = SMatrix::<f64, 6, 6>::from_diagonal(&SVector::from(self.stiffness));

@@ -143,7 +143,7 @@ impl SparseCholesky {
             .l_transpose_solve_with_conj(Conj::No, rhs, Par::Seq, stack);
     }
 
-    /// The fill-reducing permutation as `fwd`: (P x)[i] = x[fwd[i]].
+    /// The fill-reducing permutation as `fwd`: (P x)\[i\] = x\[fwd\[i\]\].
     pub fn perm_fwd(&self) -> Vec<usize> {
         match self.symbolic.perm() {
             Some(p) => p.arrays().0.to_vec(),

@@ -1,0 +1,21 @@
+//! The verification suite, one test binary: every physics feature against an
+//! independent reference (closed forms, published benchmarks, conservation
+//! laws, standards' tables). One module per topic; a test's name is its
+//! module path, so `cargo test -p monorail-vbi-verification --test
+//! verification fe_closed_forms::` runs one topic and `--list` shows them all.
+//!
+//! One binary links the core once instead of once per topic (build time and
+//! disk). Two tests keep their own process, and so their own binary:
+//! `coupled_alloc` (a counting global allocator) and `mcap_threads` (the
+//! process's thread count).
+
+mod coupled_analytic;
+mod coupled_cases;
+mod coupling_joints;
+mod fe_closed_forms;
+mod fe_convergence;
+mod indices;
+mod irregularity;
+mod mcap_samples;
+mod modal_shipped_cases;
+mod vehicle;
