@@ -26,7 +26,7 @@ pub fn modal_basis(
 ) -> Result<ModalBasis, Error> {
     let mut basis =
         crate::modal::analyse_bridge(bridge, &spec.modal.options(), &spec.damping.model())
-            .map_err(|e| modal::explain(e, v))?;
+            .map_err(|e| modal::explain(e, &spec.modal, v))?;
     basis.warnings = basis.notes.iter().map(modal::describe).collect();
     Ok(basis)
 }

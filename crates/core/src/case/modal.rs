@@ -69,9 +69,37 @@ pub fn describe(note: &ModalNote) -> String {
 }
 
 /// A modal-analysis error worded against the key that causes it, where
-/// there is one (`[modal]` or `[damping]`); others unchanged.
-pub fn explain(e: ModalError, v: &Validator<'_>) -> crate::Error {
+/// there is one (`[modal]` or `[damping]`); others unchanged. An eigen solve
+/// that cannot find the modes asked for blames `modal.n_modes` (or
+/// `modal.cutoff_hz` when only that is set) and says what to try.
+pub fn explain(e: ModalError, spec: &ModalSpec, v: &Validator<'_>) -> crate::Error {
+    let (key, value) = match (spec.n_modes, spec.cutoff_hz) {
+        (None, Some(fc)) => ("modal.cutoff_hz", fc.to_string()),
+        (n, _) => (
+            "modal.n_modes",
+            n.unwrap_or(crate::modal::DEFAULT_N_MODES).to_string(),
+        ),
+    };
+    const TRY: &str = "ask for fewer modes (modal.n_modes) or a lower modal.cutoff_hz: \
+                       the highest modes of a fine mesh are not resolved to the residual limit";
     match e {
+        ModalError::TooManyModes {
+            n_free, max_modes, ..
+        } => v
+            .error(
+                key,
+                value,
+                format!(
+                    "the model has {n_free} free DOFs, too many for the dense eigensolver \
+                     (at most {}), and the sparse one finds at most {max_modes} modes: \
+                     ask for at most {max_modes} modes (modal.n_modes) or a lower modal.cutoff_hz",
+                    crate::modal::eigen::DENSE_FALLBACK_MAX_DOFS
+                ),
+            )
+            .into(),
+        e @ (ModalError::Inaccurate { .. } | ModalError::PartlyConverged { .. }) => {
+            v.error(key, value, format!("{e}; {TRY}")).into()
+        }
         ModalError::CutoffBelowFirstMode {
             cutoff_hz,
             first_hz,
@@ -109,11 +137,52 @@ mod tests {
                 cutoff_hz: 0.5,
                 first_hz: 3.123456,
             },
+            &ModalSpec::default(),
             &Validator::new("c.toml"),
         );
         assert_eq!(
             e.to_string(),
             "c.toml: key `modal.cutoff_hz` = 0.5: must lie above the first natural frequency, 3.1235 Hz"
+        );
+        let spec = ModalSpec {
+            n_modes: Some(800),
+            cutoff_hz: None,
+        };
+        let e = explain(
+            ModalError::Inaccurate {
+                mode: 800,
+                residual: 9.17e-3,
+                limit: 1e-6,
+            },
+            &spec,
+            &Validator::new("c.toml"),
+        );
+        assert!(e.is_input_error());
+        let text = e.to_string();
+        assert!(
+            text.starts_with("c.toml: key `modal.n_modes` = 800: mode 800: relative residual")
+                && text.contains("ask for fewer modes"),
+            "{text}"
+        );
+        let spec = ModalSpec {
+            n_modes: None,
+            cutoff_hz: Some(400.0),
+        };
+        let e = explain(
+            ModalError::TooManyModes {
+                requested: 6000,
+                n_free: 9000,
+                max_modes: 4489,
+            },
+            &spec,
+            &Validator::new("c.toml"),
+        );
+        assert!(e.is_input_error());
+        let text = e.to_string();
+        assert!(
+            text.starts_with("c.toml: key `modal.cutoff_hz` = 400: the model has 9000 free DOFs")
+                && text.contains("at most 4489 modes"),
+            "{text}"
         );
     }
 }

@@ -33,6 +33,23 @@ use faer::{Mat, MatMut, MatRef, Par, Side};
 /// rigid in the residual: ‖Kφ − λMφ‖ / max(‖Kφ‖, 10⁻⁸ ‖K‖₁ ‖φ‖).
 pub const RIGID_FLOOR: f64 = 1e-8;
 
+/// Largest model (free DOFs) the dense fallback of [`lowest_modes`] takes:
+/// its n × n matrices (a few copies, 8 bytes an entry) stay near 0.5 GB and
+/// the dense decomposition within about a minute.
+pub const DENSE_FALLBACK_MAX_DOFS: usize = 4000;
+
+/// Krylov subspace size for `nev` wanted pairs (faer's Krylov–Schur needs
+/// it strictly below the model size, else it panics).
+fn krylov_dim(nev: usize, n: usize) -> usize {
+    (2 * nev + 20).max(40).min(n)
+}
+
+/// The most pairs the sparse solver can be asked for on `n` free DOFs: the
+/// largest `nev` whose Krylov subspace stays below `n`.
+pub fn max_sparse_modes(n: usize) -> usize {
+    if n <= 41 { 0 } else { (n - 21) / 2 }
+}
+
 /// Default spectral shift σ = −(2π · 0.1 Hz)², rad²/s².
 pub const DEFAULT_SHIFT: f64 = -0.394_784_176_043_574_3;
 
@@ -119,7 +136,10 @@ fn start_vector(n: usize) -> Mat<f64> {
 }
 
 /// The `n_modes` lowest eigenpairs of K φ = λ M φ by shift-invert
-/// Krylov–Schur with shift `sigma` (rad²/s², < the lowest λ).
+/// Krylov–Schur with shift `sigma` (rad²/s², < the lowest λ). When so many
+/// pairs are asked for that the Krylov subspace would span the whole model,
+/// the dense [`dense_shift_invert`] solves it instead (up to
+/// [`DENSE_FALLBACK_MAX_DOFS`]); beyond that, [`ModalError::TooManyModes`].
 pub fn lowest_modes(
     k: &SparseMatrix,
     m: &SparseMatrix,
@@ -130,6 +150,16 @@ pub fn lowest_modes(
     let nev = n_modes.min(n);
     if nev == 0 {
         return Err(ModalError::NotConverged("the model has no free DOF".into()));
+    }
+    if krylov_dim(nev, n) >= n {
+        if n <= DENSE_FALLBACK_MAX_DOFS {
+            return dense_shift_invert(k, m, nev, sigma);
+        }
+        return Err(ModalError::TooManyModes {
+            requested: nev,
+            n_free: n,
+            max_modes: max_sparse_modes(n),
+        });
     }
     let shifted = add_scaled(k, m, -sigma);
     let chol = SparseCholesky::new(&shifted).map_err(|e| {
@@ -143,7 +173,7 @@ pub fn lowest_modes(
         fwd: chol.perm_fwd(),
     };
     let mut params = PartialEigenParams::default();
-    params.max_dim = (2 * nev + 20).max(40).min(n);
+    params.max_dim = krylov_dim(nev, n);
     params.min_dim = (nev + 10).min(params.max_dim);
     params.max_restarts = 1000;
     let v0 = start_vector(n);
@@ -182,10 +212,10 @@ pub fn lowest_modes(
         params,
     );
     if info.n_converged_eigen < nev {
-        return Err(ModalError::NotConverged(format!(
-            "{} of {nev} eigenpairs converged",
-            info.n_converged_eigen
-        )));
+        return Err(ModalError::PartlyConverged {
+            converged: info.n_converged_eigen,
+            wanted: nev,
+        });
     }
     // φ = Pᵀ L⁻ᵀ y.
     let fwd = &op.fwd;
@@ -441,6 +471,29 @@ mod tests {
                 assert!((g[(i, j)] - e).abs() < 1e-10, "({i},{j}) = {}", g[(i, j)]);
             }
         }
+    }
+
+    #[test]
+    fn many_modes_fall_back_to_the_dense_solver() {
+        // 16 elements: 94 free DOFs. 40 modes need a Krylov subspace of
+        // 100 ≥ 94, which made faer's Krylov–Schur panic.
+        let m = ss_beam(16, true);
+        let n = m.dofs.n_free();
+        assert!(krylov_dim(40, n) >= n, "{n} free DOFs");
+        let dense = dense_modes(&m.k, &m.m).unwrap();
+        for nev in [40, n] {
+            let p = lowest_modes(&m.k, &m.m, nev, DEFAULT_SHIFT).unwrap();
+            assert_eq!(p.eigenvalues.len(), nev);
+            for j in 0..nev {
+                let (a, b) = (p.eigenvalues[j], dense.eigenvalues[j]);
+                assert!((a - b).abs() <= 1e-8 * b, "mode {j}: {a} vs {b}");
+            }
+        }
+        // Just below the limit the sparse solver still runs.
+        let nev = max_sparse_modes(n);
+        assert!(krylov_dim(nev, n) < n);
+        let p = lowest_modes(&m.k, &m.m, nev, DEFAULT_SHIFT).unwrap();
+        assert_eq!(p.eigenvalues.len(), nev);
     }
 
     #[test]

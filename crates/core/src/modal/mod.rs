@@ -82,6 +82,28 @@ pub enum ModalError {
     /// The eigensolver did not converge.
     #[error("the eigensolver did not converge: {0}")]
     NotConverged(String),
+    /// More modes asked for than the sparse solver can find on a model too
+    /// large for the dense one.
+    #[error(
+        "{requested} modes asked for on {n_free} free DOFs: the sparse eigensolver finds at most {max_modes} on a model of this size"
+    )]
+    TooManyModes {
+        /// Modes asked for.
+        requested: usize,
+        /// Free DOFs of the model.
+        n_free: usize,
+        /// The most the solver can find.
+        max_modes: usize,
+    },
+    /// The Krylov–Schur iteration stopped with fewer converged pairs than
+    /// asked for.
+    #[error("the eigensolver converged {converged} of {wanted} eigenpairs")]
+    PartlyConverged {
+        /// Pairs converged.
+        converged: usize,
+        /// Pairs asked for.
+        wanted: usize,
+    },
     /// An eigenpair is not accurate enough.
     #[error("mode {mode}: relative residual {residual:.2e} exceeds {limit:.0e}")]
     Inaccurate {

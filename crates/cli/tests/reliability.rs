@@ -1,0 +1,50 @@
+//! Inputs past the happy path (issue 16): no panic on any allowed value,
+//! environmental failures reported as such, one sweep per directory,
+//! nothing written on error.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> &'static str {
+    env!("CARGO_BIN_EXE_monorail-vbi")
+}
+
+/// The core's minimal bridge, 20 elements (119 free DOFs), `n_modes` modes.
+fn small_case(n_modes: usize) -> String {
+    format!(
+        "schema_version = 1\ntitle = \"small\"\n{}element_length_m = 1.1\n\n[modal]\nn_modes = {n_modes}\n",
+        monorail_vbi_core::case::bridge::MINIMAL_BRIDGE_TOML
+    )
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn cli(args: &[&std::ffi::OsStr]) -> Output {
+    Command::new(bin()).args(args).output().unwrap()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+#[test]
+fn many_modes_do_not_panic_the_eigensolver() {
+    // 50 of 119 free DOFs needed a Krylov subspace as large as the model:
+    // faer panicked (exit 101). All 119 (n_modes above the DOFs) likewise.
+    let dir = tempfile::tempdir().unwrap();
+    for (n, want) in [(50, 50), (10_000, 119)] {
+        let file = write(dir.path(), "case.toml", &small_case(n));
+        let out = cli(&["modes".as_ref(), "--json".as_ref(), file.as_os_str()]);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(
+            j["modes"].as_array().map(Vec::len),
+            Some(want),
+            "n_modes = {n}"
+        );
+    }
+}
