@@ -85,34 +85,59 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "(no message)".to_string())
 }
 
+/// Why a case did not give a row.
+pub(super) struct Failure {
+    /// The failure text (one line).
+    pub(super) message: String,
+    /// An output file could not be written (no space, permission, a
+    /// removed directory): the environment's fault, not the case's, so the
+    /// sweep stops and the case stays pending for `--resume`.
+    pub(super) environmental: bool,
+}
+
+/// Whether `e` is an output file that cannot be written, rather than
+/// something the case itself causes.
+fn is_environmental(e: &crate::Error) -> bool {
+    use crate::io::OutputError;
+    matches!(
+        e,
+        crate::Error::Output(OutputError::Write { .. } | OutputError::Mcap { .. })
+            | crate::Error::Sweep(SweepError::Io { .. })
+    )
+}
+
 /// Runs point `k`; any error or panic becomes the failure text (one line).
 pub(super) fn run_one(
     grid: &Grid,
     runner: &dyn CaseRunner,
     k: usize,
     mcap: Option<&McapRequest>,
-) -> Result<CaseRow, String> {
-    let case = grid.case(k).map_err(|e| e.to_string())?;
-    match catch_unwind(AssertUnwindSafe(|| runner.run(&case, mcap))) {
-        Ok(Ok(row)) => Ok(row),
-        Ok(Err(e)) => Err(e.to_string()),
-        Err(payload) => Err(format!(
-            "the runner panicked: {}",
-            panic_message(payload.as_ref())
-        )),
-    }
-    .map_err(|e| {
-        e.split('\n')
+) -> Result<CaseRow, Failure> {
+    let fail = |message: String, environmental: bool| Failure {
+        message: message
+            .split('\n')
             .map(str::trim_end)
             .collect::<Vec<_>>()
-            .join("; ")
-    })
+            .join("; "),
+        environmental,
+    };
+    let case = grid.case(k).map_err(|e| fail(e.to_string(), false))?;
+    match catch_unwind(AssertUnwindSafe(|| runner.run(&case, mcap))) {
+        Ok(Ok(row)) => Ok(row),
+        Ok(Err(e)) => Err(fail(e.to_string(), is_environmental(&e))),
+        Err(payload) => Err(fail(
+            format!("the runner panicked: {}", panic_message(payload.as_ref())),
+            false,
+        )),
+    }
 }
 
 /// A case that ran (or failed), with its wall time.
 pub(super) struct Ran {
     pub(super) outcome: Outcome,
     pub(super) error: Option<String>,
+    /// Set when the case could not write its output ([`Failure::environmental`]).
+    pub(super) environmental: bool,
     pub(super) row: CaseRow,
     pub(super) elapsed: Duration,
 }
@@ -131,12 +156,14 @@ pub(super) fn run_timed(
         Ok(row) => Ran {
             outcome: Outcome::Ok,
             error: None,
+            environmental: false,
             row,
             elapsed,
         },
-        Err(msg) => Ran {
+        Err(f) => Ran {
             outcome: Outcome::Failed,
-            error: Some(msg),
+            error: Some(f.message),
+            environmental: f.environmental,
             row: CaseRow::new(),
             elapsed,
         },

@@ -34,6 +34,18 @@ pub enum SweepError {
         /// What went wrong.
         message: String,
     },
+    /// A case could not write its output (no space left, permission
+    /// denied, a removed directory): not a failure of the case, so the sweep
+    /// stops and the case stays pending; a plain `--resume` reruns it.
+    #[error(
+        "case {case_id}: the output cannot be written, the sweep stopped: {message} (fix the cause, e.g. free disk space, then --resume reruns the unfinished cases)"
+    )]
+    Environment {
+        /// The case that could not write.
+        case_id: String,
+        /// The I/O error, with its cause (e.g. "No space left on device").
+        message: String,
+    },
     /// The runner's columns clash with the sweep's own (`case_id`,
     /// `status`, `error`, an axis key).
     #[error("the runner's column `{name}` clashes with {with}")]

@@ -313,6 +313,16 @@ pub fn run(
             level,
         });
         let done = run_timed(grid, runner, k, request.as_ref());
+        if done.environmental {
+            // Not journaled: the case stays pending for --resume.
+            let mut st = state.lock().unwrap_or_else(|e| e.into_inner());
+            st.fatal.get_or_insert(SweepError::Environment {
+                case_id,
+                message: done.error.unwrap_or_default(),
+            });
+            stop.store(true, Ordering::SeqCst);
+            return;
+        }
         let entry = Entry {
             index: k,
             case_id: case_id.clone(),
@@ -373,6 +383,16 @@ pub fn run(
 
     let mut st = state.into_inner().unwrap_or_else(|e| e.into_inner());
     if let Some(e) = st.fatal.take() {
+        // Best effort (the disk may still be full): what finished is in the
+        // journal, so leave the manifest `stopped` and no temporary; the
+        // first error is the one reported.
+        let _ = st.journal.sync();
+        let _ = ctx.write_results(&st);
+        let finished = utc_timestamp(SystemTime::now());
+        let _ = ctx.write_manifest(&st, "stopped", Some(&finished));
+        let out = &options.out_dir;
+        let _ = remove_temporaries(out);
+        let _ = remove_temporaries(&out.join(CASES_DIR));
         return Err(e);
     }
     st.journal.sync()?;

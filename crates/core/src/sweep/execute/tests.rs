@@ -551,3 +551,75 @@ fn default_out_dir_is_beside_the_grid() {
         Path::new("grid.out")
     );
 }
+
+/// The fake runner, except that its `n`-th case (0-based, in run order)
+/// first moves the sweep's `cases/` directory away (to `cases.away`): a
+/// real environmental failure of the MCAP writer.
+struct RemovesCasesDir {
+    out: std::path::PathBuf,
+    at: usize,
+    calls: AtomicUsize,
+}
+
+impl CaseRunner for RemovesCasesDir {
+    fn columns(&self, case: &Case) -> Vec<String> {
+        FakeRunner::default().columns(case)
+    }
+    fn run(&self, case: &Case, mcap: Option<&McapRequest>) -> Result<CaseRow, crate::Error> {
+        if self.calls.fetch_add(1, Ordering::SeqCst) == self.at {
+            let cases = self.out.join(CASES_DIR);
+            std::fs::rename(&cases, cases.with_extension("away")).unwrap();
+        }
+        FakeRunner::default().run(case, mcap)
+    }
+}
+
+#[test]
+fn an_unwritable_output_stops_the_sweep_and_resume_reruns_it() {
+    let d = Dir::new();
+    let g = d.grid(GRID).unwrap();
+    let out = d.path().join("out");
+    let runner = RemovesCasesDir {
+        out: out.clone(),
+        at: 2,
+        calls: AtomicUsize::new(0),
+    };
+    let e = go(&g, &runner, &options(&out, 1, McapMode::Summary)).unwrap_err();
+    assert!(!e.is_input_error());
+    let text = e.to_string();
+    assert!(
+        matches!(e, SweepError::Environment { .. })
+            && text.contains("No such file or directory")
+            && text.contains("--resume"),
+        "{text}"
+    );
+    // Two cases done, the third not a failure but pending; the manifest
+    // says the sweep stopped.
+    let m = manifest(&out);
+    assert_eq!(m["state"], "stopped");
+    assert_eq!(
+        (m["counts"]["ok"].as_u64(), m["counts"]["failed"].as_u64()),
+        (Some(2), Some(0))
+    );
+    assert_eq!(m["cases"][2]["status"], "pending");
+    assert!(files_in(&out).iter().all(|f| !f.starts_with('.')));
+    // The directory back, a plain resume (no --retry-failed) runs the other four.
+    let cases = out.join(CASES_DIR);
+    std::fs::remove_dir_all(&cases).ok();
+    std::fs::rename(cases.with_extension("away"), &cases).unwrap();
+    let log = d.path().join("ran.log");
+    let fake = FakeRunner {
+        run_log: Some(log.clone()),
+        ..FakeRunner::default()
+    };
+    let o = SweepOptions {
+        resume: true,
+        ..options(&out, 1, McapMode::Summary)
+    };
+    let r = go(&g, &fake, &o).unwrap();
+    assert_eq!(
+        (r.counts.ok, r.counts.failed, r.state),
+        (6, 0, SweepState::Complete)
+    );
+    assert_eq!(log_lines(&log).len(), 4);
+}
