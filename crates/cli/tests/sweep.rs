@@ -311,7 +311,8 @@ fn resume_after_sigkill_loses_nothing_and_redoes_nothing() {
             "journal.jsonl",
             "manifest.json",
             "results.csv",
-            "results.jsonl"
+            "results.jsonl",
+            "sweep.lock"
         ]
     );
     let m = json(&out.join("manifest.json"));

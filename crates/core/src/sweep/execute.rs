@@ -6,7 +6,7 @@
 
 use super::drive::{build_pool, drive, run_timed, warn_unannounced};
 use super::error::SweepError;
-use super::file_names::{CASES_DIR, JOURNAL, MANIFEST};
+use super::file_names::{CASES_DIR, JOURNAL, LOCK, MANIFEST};
 use super::files::{self, remove_temporaries};
 use super::grid::Grid;
 use super::journal::{Entry, Journal, JournalReader, Outcome, Recovered};
@@ -166,11 +166,15 @@ impl Context<'_> {
     }
 }
 
-/// Prepares the output directory: refuses one that holds a sweep unless
-/// resuming; removes temporaries of a killed run; opens the journal.
-fn prepare_out_dir(
-    options: &SweepOptions,
-) -> Result<(usize, Journal, Option<Recovered>), SweepError> {
+/// What [`prepare_out_dir`] gives: temporaries removed, the journal, what
+/// an earlier run left in it, and the directory's lock (held while alive).
+type Prepared = (usize, Journal, Option<Recovered>, std::fs::File);
+
+/// Prepares the output directory: takes its lock (another sweep running
+/// there is refused at once, naming its pid); refuses one that holds a
+/// sweep unless resuming; removes temporaries of a killed run; opens the
+/// journal.
+fn prepare_out_dir(options: &SweepOptions) -> Result<Prepared, SweepError> {
     let out = &options.out_dir;
     let out_err = |reason: String| SweepError::OutDir {
         path: out.display().to_string(),
@@ -179,13 +183,18 @@ fn prepare_out_dir(
     if out.exists() && !out.is_dir() {
         return Err(out_err("exists and is not a directory".into()));
     }
+    std::fs::create_dir_all(out).map_err(|e| SweepError::io(out, e))?;
+    let lock = files::try_lock(&out.join(LOCK))?.map_err(|pid| {
+        out_err(format!(
+            "another sweep (pid {pid}) is running in this directory ({LOCK} is locked); wait for it or choose another --out"
+        ))
+    })?;
     let holds_sweep = out.join(MANIFEST).exists() || out.join(JOURNAL).exists();
     if holds_sweep && !options.resume {
         return Err(out_err(format!(
             "already holds a sweep ({MANIFEST}); pass --resume to continue it, or choose another --out"
         )));
     }
-    std::fs::create_dir_all(out).map_err(|e| SweepError::io(out, e))?;
     let cases = out.join(CASES_DIR);
     if options.mcap.level().is_some() {
         std::fs::create_dir_all(&cases).map_err(|e| SweepError::io(&cases, e))?;
@@ -194,9 +203,9 @@ fn prepare_out_dir(
     let journal_path = out.join(JOURNAL);
     if options.resume {
         let (j, r) = Journal::recover(&journal_path)?;
-        Ok((removed, j, Some(r)))
+        Ok((removed, j, Some(r), lock))
     } else {
-        Ok((removed, Journal::create(&journal_path)?, None))
+        Ok((removed, Journal::create(&journal_path)?, None, lock))
     }
 }
 
@@ -221,7 +230,8 @@ pub fn run(
     let started_at = utc_timestamp(SystemTime::now());
     let plan = plan(grid, runner, &pool)?;
 
-    let (temporaries_removed, journal, recovered) = prepare_out_dir(options)?;
+    // `_lock` holds the directory's lock until the sweep returns.
+    let (temporaries_removed, journal, recovered, _lock) = prepare_out_dir(options)?;
     let in_shard = options.shard.points(grid.len()).count();
     let ctx = Context {
         grid,

@@ -27,6 +27,45 @@ fn output_error(e: OutputError) -> SweepError {
     }
 }
 
+/// Takes the advisory lock `path` (an exclusive `flock`, std's
+/// [`std::fs::File::try_lock`]) without waiting, and writes this process's
+/// id into it. The lock lives as long as the returned file; the kernel
+/// releases it when the process dies, however it dies, so a lock file left
+/// by a dead process is simply taken over. `Ok(Err(pid))`: another process
+/// holds it (`pid` as that process wrote it, if readable).
+pub(crate) fn try_lock(path: &Path) -> Result<Result<std::fs::File, String>, SweepError> {
+    use std::io::{Read, Seek, Write};
+    let mut f = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .create(true)
+        .truncate(false)
+        .open(path)
+        .map_err(|e| SweepError::io(path, e))?;
+    match f.try_lock() {
+        Ok(()) => {}
+        Err(std::fs::TryLockError::WouldBlock) => {
+            let mut pid = String::new();
+            let _ = f.read_to_string(&mut pid);
+            let pid = pid.trim();
+            return Ok(Err(if pid.is_empty() {
+                "unknown".to_string()
+            } else {
+                pid.chars().take(20).collect()
+            }));
+        }
+        Err(std::fs::TryLockError::Error(e)) => return Err(SweepError::io(path, e)),
+    }
+    let write = |f: &mut std::fs::File| -> std::io::Result<()> {
+        f.set_len(0)?;
+        f.rewind()?;
+        writeln!(f, "{}", std::process::id())?;
+        f.sync_all()
+    };
+    write(&mut f).map_err(|e| SweepError::io(path, e))?;
+    Ok(Ok(f))
+}
+
 /// Removes the temporaries a killed sweep left in `dir` (not recursive);
 /// returns how many. A missing directory has none.
 pub(crate) fn remove_temporaries(dir: &Path) -> Result<usize, SweepError> {

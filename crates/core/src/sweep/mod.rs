@@ -131,4 +131,7 @@ pub mod file_names {
     pub const JOURNAL: &str = "journal.jsonl";
     /// Directory of the per-case MCAP files (`cases/<case_id>.mcap`).
     pub const CASES_DIR: &str = "cases";
+    /// The advisory lock a running sweep holds on its directory; it holds
+    /// the holder's process id.
+    pub const LOCK: &str = "sweep.lock";
 }

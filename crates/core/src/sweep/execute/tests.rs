@@ -117,7 +117,8 @@ fn results_and_mcaps_do_not_depend_on_jobs() {
             "journal.jsonl",
             "manifest.json",
             "results.csv",
-            "results.jsonl"
+            "results.jsonl",
+            "sweep.lock"
         ]
     );
 }
@@ -622,4 +623,41 @@ fn an_unwritable_output_stops_the_sweep_and_resume_reruns_it() {
         (6, 0, SweepState::Complete)
     );
     assert_eq!(log_lines(&log).len(), 4);
+}
+
+#[test]
+fn a_second_sweep_on_a_locked_directory_is_refused_with_the_holders_pid() {
+    use std::io::Write as _;
+    let d = Dir::new();
+    let g = d.grid(GRID).unwrap();
+    let out = d.path().join("out");
+    let fake = FakeRunner::default();
+    go(&g, &fake, &options(&out, 1, McapMode::None)).unwrap();
+    let resume = SweepOptions {
+        resume: true,
+        ..options(&out, 1, McapMode::None)
+    };
+    // Another holder (its own open file description: flock excludes it
+    // even within this process), pid 4242 written as a sweep writes it.
+    let mut held = std::fs::OpenOptions::new()
+        .write(true)
+        .open(out.join(LOCK))
+        .unwrap();
+    held.lock().unwrap();
+    held.set_len(0).unwrap();
+    writeln!(held, "4242").unwrap();
+    let before = read(&out.join(JOURNAL));
+    let e = go(&g, &fake, &resume).unwrap_err();
+    assert!(e.is_input_error(), "{e}");
+    assert!(
+        e.to_string()
+            .contains("another sweep (pid 4242) is running"),
+        "{e}"
+    );
+    assert_eq!(read(&out.join(JOURNAL)), before);
+    // Released (as when the holder dies): the lock file with its stale pid
+    // is taken over, and the lock file then names this process.
+    drop(held);
+    go(&g, &fake, &resume).unwrap();
+    assert_eq!(read(&out.join(LOCK)).trim(), std::process::id().to_string());
 }
