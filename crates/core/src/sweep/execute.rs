@@ -6,7 +6,7 @@
 
 use super::drive::{build_pool, drive, run_timed, warn_unannounced};
 use super::error::SweepError;
-use super::file_names::{CASES_DIR, JOURNAL, MANIFEST};
+use super::file_names::{CASES_DIR, JOURNAL, LOCK, MANIFEST};
 use super::files::{self, remove_temporaries};
 use super::grid::Grid;
 use super::journal::{Entry, Journal, JournalReader, Outcome, Recovered};
@@ -166,11 +166,15 @@ impl Context<'_> {
     }
 }
 
-/// Prepares the output directory: refuses one that holds a sweep unless
-/// resuming; removes temporaries of a killed run; opens the journal.
-fn prepare_out_dir(
-    options: &SweepOptions,
-) -> Result<(usize, Journal, Option<Recovered>), SweepError> {
+/// What [`prepare_out_dir`] gives: temporaries removed, the journal, what
+/// an earlier run left in it, and the directory's lock (held while alive).
+type Prepared = (usize, Journal, Option<Recovered>, std::fs::File);
+
+/// Prepares the output directory: takes its lock (another sweep running
+/// there is refused at once, naming its pid); refuses one that holds a
+/// sweep unless resuming; removes temporaries of a killed run; opens the
+/// journal.
+fn prepare_out_dir(options: &SweepOptions) -> Result<Prepared, SweepError> {
     let out = &options.out_dir;
     let out_err = |reason: String| SweepError::OutDir {
         path: out.display().to_string(),
@@ -179,13 +183,18 @@ fn prepare_out_dir(
     if out.exists() && !out.is_dir() {
         return Err(out_err("exists and is not a directory".into()));
     }
+    std::fs::create_dir_all(out).map_err(|e| SweepError::io(out, e))?;
+    let lock = files::try_lock(&out.join(LOCK))?.map_err(|pid| {
+        out_err(format!(
+            "another sweep (pid {pid}) is running in this directory ({LOCK} is locked); wait for it or choose another --out"
+        ))
+    })?;
     let holds_sweep = out.join(MANIFEST).exists() || out.join(JOURNAL).exists();
     if holds_sweep && !options.resume {
         return Err(out_err(format!(
             "already holds a sweep ({MANIFEST}); pass --resume to continue it, or choose another --out"
         )));
     }
-    std::fs::create_dir_all(out).map_err(|e| SweepError::io(out, e))?;
     let cases = out.join(CASES_DIR);
     if options.mcap.level().is_some() {
         std::fs::create_dir_all(&cases).map_err(|e| SweepError::io(&cases, e))?;
@@ -194,9 +203,9 @@ fn prepare_out_dir(
     let journal_path = out.join(JOURNAL);
     if options.resume {
         let (j, r) = Journal::recover(&journal_path)?;
-        Ok((removed, j, Some(r)))
+        Ok((removed, j, Some(r), lock))
     } else {
-        Ok((removed, Journal::create(&journal_path)?, None))
+        Ok((removed, Journal::create(&journal_path)?, None, lock))
     }
 }
 
@@ -221,7 +230,8 @@ pub fn run(
     let started_at = utc_timestamp(SystemTime::now());
     let plan = plan(grid, runner, &pool)?;
 
-    let (temporaries_removed, journal, recovered) = prepare_out_dir(options)?;
+    // `_lock` holds the directory's lock until the sweep returns.
+    let (temporaries_removed, journal, recovered, _lock) = prepare_out_dir(options)?;
     let in_shard = options.shard.points(grid.len()).count();
     let ctx = Context {
         grid,
@@ -313,6 +323,16 @@ pub fn run(
             level,
         });
         let done = run_timed(grid, runner, k, request.as_ref());
+        if done.environmental {
+            // Not journaled: the case stays pending for --resume.
+            let mut st = state.lock().unwrap_or_else(|e| e.into_inner());
+            st.fatal.get_or_insert(SweepError::Environment {
+                case_id,
+                message: done.error.unwrap_or_default(),
+            });
+            stop.store(true, Ordering::SeqCst);
+            return;
+        }
         let entry = Entry {
             index: k,
             case_id: case_id.clone(),
@@ -373,6 +393,16 @@ pub fn run(
 
     let mut st = state.into_inner().unwrap_or_else(|e| e.into_inner());
     if let Some(e) = st.fatal.take() {
+        // Best effort (the disk may still be full): what finished is in the
+        // journal, so leave the manifest `stopped` and no temporary; the
+        // first error is the one reported.
+        let _ = st.journal.sync();
+        let _ = ctx.write_results(&st);
+        let finished = utc_timestamp(SystemTime::now());
+        let _ = ctx.write_manifest(&st, "stopped", Some(&finished));
+        let out = &options.out_dir;
+        let _ = remove_temporaries(out);
+        let _ = remove_temporaries(&out.join(CASES_DIR));
         return Err(e);
     }
     st.journal.sync()?;
