@@ -70,3 +70,126 @@ fn bad_vehicle_exits_2_naming_file_key_value() {
     assert!(err.contains("-14220"), "{err}");
     assert!(err.contains("greater than 0"), "{err}");
 }
+
+/// A one-car case on a single 10 m span (20 modes), the vehicle by
+/// absolute path: short enough for every shipped vehicle to run in a test.
+fn short_case(dir: &std::path::Path, vehicle_file: &std::path::Path) -> PathBuf {
+    let text = format!(
+        r#"title = "short span for {name}"
+[materials.c60]
+youngs_modulus_pa = 3.6e10
+poisson_ratio = 0.2
+density_kg_per_m3 = 2600.0
+
+[sections.box]
+kind = "box"
+material = "c60"
+outer_width_m = 0.85
+outer_height_m = 1.5
+web_thickness_m = 0.2
+top_flange_thickness_m = 0.25
+bottom_flange_thickness_m = 0.25
+
+[bridge]
+spans_m = [10.0]
+track_beam_section = "box"
+element_length_m = 1.0
+
+[modal]
+n_modes = 6
+
+[train]
+vehicle_file = "{file}"
+speed_kmh = 60.0
+
+[solver]
+approach_m = 2.0
+tail_s = 0.1
+"#,
+        name = vehicle_file.file_name().unwrap().to_string_lossy(),
+        file = vehicle_file.display()
+    );
+    let p = dir.join("case.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn run_json(case: &std::path::Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_monorail-vbi"))
+        .arg("run")
+        .arg(case)
+        .arg("--json")
+        .output()
+        .unwrap()
+}
+
+/// Issue 11 item 4: every shipped vehicle passes `check` and completes a
+/// run (the 18-DOF car used to pass `check` and fail in `run`, whose own
+/// static solve could not handle its free longitudinal motion).
+#[test]
+fn every_shipped_vehicle_checks_and_runs() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../cases/vehicles");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 3, "{files:?}");
+    let tmp = tempfile::tempdir().unwrap();
+    for file in &files {
+        let out = check(&[file.as_os_str()]);
+        assert!(
+            out.status.success(),
+            "check {}: {}",
+            file.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let case = short_case(tmp.path(), &file.canonicalize().unwrap());
+        let out = run_json(&case);
+        assert!(
+            out.status.success(),
+            "run with {}: {}",
+            file.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(s["status"], "ok");
+        let car = &s["cars"][0];
+        for key in [
+            "body_acc_vertical_max_abs_mps2",
+            "sperling_vertical",
+            "wheel_load_reduction_max",
+            "tyre_force_min_n",
+        ] {
+            let v = car[key].as_f64();
+            assert!(
+                v.is_some_and(f64::is_finite),
+                "{}: {key} = {}",
+                file.display(),
+                car[key]
+            );
+        }
+    }
+}
+
+/// `check` refuses what `run` refuses, with the same message: a body whose
+/// vertical DOF nothing carries has no static equilibrium.
+#[test]
+fn check_refuses_what_run_refuses_with_the_same_message() {
+    let tmp = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(vehicle("seed003_single_axle_13dof.toml")).unwrap()
+        + "\n[bodies.loose]\nmass_kg = 100.0\ninertia_kg_m2 = { roll = 1.0, pitch = 1.0, yaw = 1.0 }\ncg_m = [0.0, 0.0, 2.0]\ndofs = [\"z\"]\n";
+    let bad = tmp.path().join("loose.toml");
+    std::fs::write(&bad, text).unwrap();
+    let out = check(&[bad.as_os_str()]);
+    assert!(!out.status.success());
+    let check_err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(check_err.contains("no static equilibrium"), "{check_err}");
+    assert!(check_err.contains("loose.z"), "{check_err}");
+    let case = short_case(tmp.path(), &bad);
+    let out = run_json(&case);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stdout.is_empty());
+    assert_eq!(String::from_utf8_lossy(&out.stderr), check_err);
+}

@@ -1,7 +1,9 @@
 //! `monorail-vbi check VEHICLE.toml [--json]`: validates a vehicle file and
-//! prints its DOFs and its natural modes on a rigid track (empty car).
+//! prints its DOFs and its natural modes on a rigid track (empty car); it
+//! first sets the car up as a run would, so it refuses what a run refuses.
 
 use monorail_vbi_core::case::vehicle::VehicleSpec;
+use monorail_vbi_core::simulate::vehicles::check_on_rigid_track;
 use monorail_vbi_core::vehicle::{PassengerLoad, VehicleModel};
 use std::path::Path;
 
@@ -16,8 +18,19 @@ pub fn is_vehicle_file(path: &Path) -> bool {
 /// `docs/outputs.md`).
 pub fn run(path: &Path, json: bool) -> anyhow::Result<()> {
     let spec = VehicleSpec::from_file(path)?;
-    let model = VehicleModel::new(&spec.input()?, PassengerLoad::Empty)
-        .map_err(monorail_vbi_core::Error::from)?;
+    let input = spec.input()?;
+    // What a run sets up (static equilibrium, step matrices), for every
+    // named passenger load, so that check refuses what run would refuse.
+    for load in [
+        PassengerLoad::Empty,
+        PassengerLoad::Standard,
+        PassengerLoad::Overload,
+    ] {
+        let car = VehicleModel::new(&input, load).map_err(monorail_vbi_core::Error::from)?;
+        check_on_rigid_track(&car)?;
+    }
+    let model =
+        VehicleModel::new(&input, PassengerLoad::Empty).map_err(monorail_vbi_core::Error::from)?;
     let modes = model
         .natural_modes()
         .map_err(monorail_vbi_core::Error::from)?;

@@ -213,6 +213,20 @@ impl TrackModes {
         })
     }
 
+    /// A rigid track: one beam with one span from 0 to `length_m` and no
+    /// modes, so every contact reads zero beam motion (vehicle-only runs and
+    /// the vehicle check). `length_m` must be positive.
+    pub fn rigid(length_m: f64) -> Result<Self, String> {
+        Self::new(
+            0,
+            vec![vec![SpanTable {
+                x_m: vec![0.0, length_m],
+                values: Vec::new(),
+                nodes: Vec::new(),
+            }]],
+        )
+    }
+
     /// Tabulates `n_cols` full-DOF vectors (mode shapes, or static
     /// solutions) at the axis nodes of every span of every beam;
     /// `column(j)` is the j-th vector over full DOFs (6 per node).

@@ -183,6 +183,7 @@ impl<'p> Runner<'p> {
                 let (cars, contacts, refs) = vehicles::multibody(&p.train, &p.section);
                 sys.cars = cars;
                 sys.contacts = contacts;
+                sys.initial_cars = Some(vehicles::static_states(&p.train)?);
                 (
                     Plan::Single(Box::new(sys)),
                     multibody_probes(&p.train, &refs),
@@ -238,6 +239,7 @@ impl<'p> Runner<'p> {
                 let (blocks, contacts, refs) = vehicles::multibody(&p.train, &p.section);
                 cars.cars = blocks;
                 cars.contacts = contacts;
+                cars.initial_cars = Some(vehicles::static_states(&p.train)?);
                 warnings.push(
                     "decoupled model: bridge under moving forces, cars driven by that beam motion without feedback".into(),
                 );

@@ -117,6 +117,62 @@ pub fn multibody(
     (cars, contacts, refs)
 }
 
+/// Each car's static equilibrium on a smooth rigid track, the initial state
+/// of every multibody run: [`VehicleModel::static_equilibrium`], whose free
+/// motions (e.g. longitudinal DOFs no tyre restrains) carry no load and stay
+/// at 0. The same solve gives the moving forces, the sprung masses and the
+/// static reference, so every fidelity starts from one equilibrium.
+pub fn static_states(train: &Train) -> Result<Vec<DVector<f64>>, VehicleError> {
+    train
+        .cars
+        .iter()
+        .map(|c| c.model.static_equilibrium().map(|e| e.x))
+        .collect()
+}
+
+/// Sets up what `run` sets up for a multibody car — its blocks and tyre
+/// contacts, the initial state from [`static_states`], the step matrices —
+/// on a smooth rigid track, and takes one step. `monorail-vbi check
+/// VEHICLE.toml` calls it, so that it refuses what a run would refuse, with
+/// the same error.
+pub fn check_on_rigid_track(model: &VehicleModel) -> Result<(), crate::Error> {
+    use crate::coupling::TrackModes;
+    use crate::coupling::surface::Smooth;
+    use crate::integrate::coupled::{CoupledStepper, CoupledSystem, ModalBlock};
+    const SPEED_MPS: f64 = 10.0;
+    const DT_S: f64 = 1e-3;
+    let train = Train::uniform(model, 1, 0.0, SPEED_MPS);
+    let half_width_m = model
+        .tyres
+        .iter()
+        .filter(|t| t.kind != TyreKind::Running)
+        .map(|t| t.contact_m[1].abs())
+        .fold(0.0, f64::max);
+    let section = BeamSection {
+        beam: 0,
+        running_surface_height_m: 0.0,
+        half_width_m,
+    };
+    let track = TrackModes::rigid(1.0).map_err(crate::fe::FeError::Build)?;
+    let (cars, contacts, _) = multibody(&train, &section);
+    let mut sys = CoupledSystem::new(
+        ModalBlock {
+            omega: Vec::new(),
+            zeta: Vec::new(),
+        },
+        &track,
+        &Smooth,
+        vec![0.0, SPEED_MPS * DT_S],
+        vec![SPEED_MPS; 2],
+        DT_S,
+    );
+    sys.cars = cars;
+    sys.contacts = contacts;
+    sys.initial_cars = Some(static_states(&train)?);
+    CoupledStepper::new(sys)?.step()?;
+    Ok(())
+}
+
 /// The moving-force train: every tyre's static force (from the car's static
 /// equilibrium on a rigid track) as a constant force moving with the train.
 pub fn moving_forces(
