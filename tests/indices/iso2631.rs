@@ -2,7 +2,7 @@
 //! and hand values.
 
 use monorail_vbi_core::indices::iso2631::{
-    COMFORT_K, Weighting, from_weighted, iso2631, vibration_total_value, weighted,
+    COMFORT_K, Weighting, from_weighted, iso2631, iso2631_window, vibration_total_value, weighted,
 };
 use monorail_vbi_verification::analytic::Rk4;
 use monorail_vbi_verification::assert_rel;
@@ -114,6 +114,33 @@ fn weighted_rms_of_a_sinusoid_is_the_hand_value() {
         );
         // Sampled peak: within 1 − cos(π f/fs) of A.
         assert_rel("max_abs", r.max_abs_mps2, a, 1.0 - (PI * f / fs).cos());
+    }
+}
+
+#[test]
+fn a_window_of_a_record_has_no_filter_start_transient() {
+    // The car indices are judged over a window of the record
+    // (output.car_window): iso2631_window weights the whole record and
+    // judges the window's part. Reference: the steady-state value
+    // A/√2 · |H(f)| (Annex A) over a window of whole periods 10–12 s into a
+    // record that starts from rest, where the start transient has decayed
+    // by e^{-10 ω₁/√2} ≈ 2e-8; tolerance 1e-4. Weighting the window alone
+    // restarts the 0.4 Hz high-pass from rest (time constant 0.56 s), an
+    // error of more than 1 % at 1 Hz over 2 s, which this avoids.
+    let fs = 500.0;
+    for (w, f) in [(Weighting::Wk, 1.0), (Weighting::Wd, 1.0), (Weighting::Wk, 4.0)] {
+        let a = 0.8;
+        let x = sine(a, f, fs, 20.0);
+        let window = (10.0 * fs) as usize..(12.0 * fs) as usize;
+        let steady = a / SQRT_2 * w.factor(f);
+        let r = iso2631_window(&x, window.clone(), fs, w).unwrap();
+        assert_rel(&format!("windowed a_w {} {f} Hz", w.name()), r.a_w_mps2, steady, 1e-4);
+        assert!((r.duration_s - 2.0).abs() < 1e-12);
+        let restarted = iso2631(&x[window], fs, w).unwrap().a_w_mps2;
+        let e = (restarted - steady).abs() / steady;
+        if f == 1.0 {
+            assert!(e > 0.01, "{} {f} Hz: a restarted filter errs by {e}", w.name());
+        }
     }
 }
 

@@ -207,9 +207,17 @@ pub fn headline(s: &Summary) -> String {
         ])
         .render(&points),
     );
+    t.push('\n');
+    t.push_str(&match (s.car_window.x_start_m, s.car_window.x_end_m) {
+        (Some(x0), Some(x1)) => format!(
+            "car indices over each car's time on the bridge (output.car_window = \"bridge\"): from its first tyre at x = {x0:.2} m to its last tyre off at x = {x1:.2} m\n"
+        ),
+        _ => "car indices over the whole record (output.car_window = \"record\")\n".to_string(),
+    });
     let mut cars = vec![
         [
             "car",
+            "window [s]",
             "a_z [m/s²]",
             "a_y [m/s²]",
             "W_z vert",
@@ -221,8 +229,13 @@ pub fn headline(s: &Summary) -> String {
         .to_vec(),
     ];
     for c in &s.cars {
+        let window = match (c.window.t_start_s, c.window.t_end_s) {
+            (Some(a), Some(b)) => format!("{a:.3}–{b:.3}"),
+            _ => "(empty)".to_string(),
+        };
         cars.push(vec![
             c.car.clone(),
+            window,
             opt(c.body_acc_vertical_max_abs_mps2, 1.0, 3),
             opt(c.body_acc_lateral_max_abs_mps2, 1.0, 3),
             opt(c.sperling_vertical, 1.0, 3),
@@ -231,9 +244,18 @@ pub fn headline(s: &Summary) -> String {
             opt(c.wheel_load_reduction_max, 1.0, 3),
         ]);
     }
-    t.push('\n');
     t.push_str(
-        &fixed(&[(L, 6), (R, 12), (R, 12), (R, 10), (R, 10), (R, 12), (R, 8)]).render(&cars),
+        &fixed(&[
+            (L, 6),
+            (R, 13),
+            (R, 12),
+            (R, 12),
+            (R, 10),
+            (R, 10),
+            (R, 12),
+            (R, 8),
+        ])
+        .render(&cars),
     );
     t
 }

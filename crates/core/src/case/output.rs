@@ -21,6 +21,29 @@ pub struct PointSpec {
     pub name: Option<String>,
 }
 
+/// Over which part of the record the car indices (Sperling, ISO 2631,
+/// ΔP/P, tyre forces and lift-off, body-acceleration maxima) are judged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CarWindowKind {
+    /// While the car is on the bridge: from its front-most tyre reaching the
+    /// first span to its rear-most tyre leaving the last (default).
+    #[default]
+    Bridge,
+    /// The whole record: approach, bridge and tail.
+    Record,
+}
+
+impl CarWindowKind {
+    /// The name used in case files and `summary.json`.
+    pub fn name(self) -> &'static str {
+        match self {
+            CarWindowKind::Bridge => "bridge",
+            CarWindowKind::Record => "record",
+        }
+    }
+}
+
 fn default_true() -> bool {
     true
 }
@@ -43,6 +66,9 @@ pub struct OutputSpec {
     /// computed from the recorded histories.
     #[serde(default = "one")]
     pub decimate: u32,
+    /// Window of the car indices: `"bridge"` (default) or `"record"`.
+    #[serde(default)]
+    pub car_window: CarWindowKind,
 }
 
 impl Default for OutputSpec {
@@ -51,6 +77,7 @@ impl Default for OutputSpec {
             default_points: true,
             points: Vec::new(),
             decimate: 1,
+            car_window: CarWindowKind::Bridge,
         }
     }
 }

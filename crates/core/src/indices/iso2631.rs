@@ -175,6 +175,25 @@ pub fn iso2631(acc: &[f64], fs_hz: f64, weighting: Weighting) -> Result<Iso2631R
     from_weighted(&aw, fs_hz, weighting, max_abs)
 }
 
+/// ISO 2631-1 evaluation of the part `window` (sample indices) of the
+/// record `acc` (m/s²): the whole record is weighted — the filter starts
+/// from rest at its first sample, where the car is at rest — and a_w,
+/// crest factor, VDV and MTVV are taken over the window. Weighting the
+/// window alone would start the filter from rest at the window's start: a
+/// transient of the 0.4 Hz band-limiting high-pass, which decays as
+/// e^{−t ω₁/√2} (time constant 0.56 s), as long as a short span's window.
+pub fn iso2631_window(
+    acc: &[f64],
+    window: std::ops::Range<usize>,
+    fs_hz: f64,
+    weighting: Weighting,
+) -> Result<Iso2631Result, IndexError> {
+    let aw = weighted(acc, fs_hz, weighting)?;
+    let part = acc.get(window.clone()).unwrap_or(&[]);
+    let max_abs = part.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    from_weighted(aw.get(window).unwrap_or(&[]), fs_hz, weighting, max_abs)
+}
+
 /// The ISO 2631-1 statistics of an already weighted record `aw` (m/s²);
 /// `max_abs_mps2` is the unweighted peak, reported as is. Rectangle-rule
 /// integrals with dt = 1/fs.

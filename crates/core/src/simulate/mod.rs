@@ -1,6 +1,7 @@
 //! One simulation run: builds the bridge, modes, train and profiles from a
 //! case, integrates the coupled system and collects results.
 
+pub mod car_window;
 pub mod modes;
 pub mod prepare;
 pub mod record;

@@ -2,9 +2,11 @@
 //! every index judged against its limit (the contract is documented in
 //! `docs/outputs.md`; field names stay stable).
 
+use super::car_window::{CarWindow, CarWindowSummary};
 use super::prepare::Prepared;
 use super::record::PointRole;
 use super::run::RunResult;
+use crate::case::output::CarWindowKind;
 use crate::case::vehicle::TyreKind;
 use crate::indices::limits::{IndexKind, IndexValue};
 use crate::indices::{self, Direction, Weighting};
@@ -52,6 +54,9 @@ pub struct PointSummary {
 pub struct CarSummary {
     /// Car name (`car0`, …).
     pub car: String,
+    /// The recorded samples every value below is taken over
+    /// (`output.car_window`).
+    pub window: CarWindowSummary,
     /// max |vertical acceleration| at the body centre, m/s².
     pub body_acc_vertical_max_abs_mps2: Option<f64>,
     /// max |lateral acceleration| at the body centre, m/s².
@@ -132,6 +137,19 @@ pub struct BodyPointSummary {
     pub acc_lateral_max_abs_mps2: Option<f64>,
 }
 
+/// The rule of the car-index window (`output.car_window`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CarWindowRule {
+    /// `"bridge"`: each car from its front-most tyre reaching `x_start_m`
+    /// to its rear-most tyre passing `x_end_m`; `"record"`: the whole
+    /// record.
+    pub kind: &'static str,
+    /// Start of the judged bridge, m (`null` with `"record"`).
+    pub x_start_m: Option<f64>,
+    /// End of the judged bridge, m.
+    pub x_end_m: Option<f64>,
+}
+
 /// The whole summary.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -161,6 +179,8 @@ pub struct Summary {
     pub duration_s: f64,
     /// Cut-off of the bridge-acceleration low-pass filter, Hz.
     pub bridge_acceleration_cutoff_hz: f64,
+    /// How the car indices are windowed (per car in `cars[].window`).
+    pub car_window: CarWindowRule,
     /// Observation points.
     pub points: Vec<PointSummary>,
     /// Cars.
@@ -309,13 +329,17 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
         }
     }
 
-    // Cars.
+    // Cars, each over its window (docs/outputs.md, "Car indices").
+    let window_kind = spec.output.car_window;
+    let mut warnings = r.warnings.clone();
     let mut cars = Vec::new();
     for (k, car) in p.train.cars.iter().enumerate() {
         let name = format!("car{k}");
+        let win = CarWindow::of_car(window_kind, car, &r.position_m, p.bridge_x_m);
         let Some(s) = r.cars.iter().find(|c| c.name == name) else {
             cars.push(CarSummary {
                 car: name,
+                window: win.summary(&r.time_s),
                 body_acc_vertical_max_abs_mps2: None,
                 body_acc_lateral_max_abs_mps2: None,
                 body_points: Vec::new(),
@@ -344,15 +368,22 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
             });
             continue;
         };
+        if win.samples.is_empty() {
+            warnings.push(format!(
+                "{name} is never on the bridge in the record: its indices over the bridge window are empty (output.car_window = \"record\" judges the whole record)"
+            ));
+        }
         let lat = s.lateral_modelled;
+        let any = !win.samples.is_empty();
         let body_points: Vec<BodyPointSummary> = s
             .body_point_names
             .iter()
             .enumerate()
             .map(|(j, n)| BodyPointSummary {
                 point: n.clone(),
-                acc_vertical_max_abs_mps2: max_abs(&s.body_acc_vertical_mps2[j]),
-                acc_lateral_max_abs_mps2: lat.then(|| max_abs(&s.body_acc_lateral_mps2[j])),
+                acc_vertical_max_abs_mps2: max_abs(win.slice(&s.body_acc_vertical_mps2[j])),
+                acc_lateral_max_abs_mps2: lat
+                    .then(|| max_abs(win.slice(&s.body_acc_lateral_mps2[j]))),
             })
             .collect();
         let centre_v = s
@@ -365,22 +396,24 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
             .first()
             .map(Vec::as_slice)
             .unwrap_or(&[]);
-        let sp_v = indices::sperling::sperling(centre_v, fs, Direction::Vertical)
+        // Sperling is spectral (no filter): the window's own samples. ISO
+        // 2631 weights the whole record and judges the window's part, so
+        // the weighting filter does not restart at the window's start.
+        let sp_v = indices::sperling::sperling(win.slice(centre_v), fs, Direction::Vertical)
             .ok()
             .map(|x| x.w);
         let sp_l = if lat {
-            indices::sperling::sperling(centre_l, fs, Direction::Lateral)
+            indices::sperling::sperling(win.slice(centre_l), fs, Direction::Lateral)
                 .ok()
                 .map(|x| x.w)
         } else {
             None
         };
-        let iso_v = indices::iso2631::iso2631(centre_v, fs, Weighting::Wk).ok();
-        let iso_l = if lat {
-            indices::iso2631::iso2631(centre_l, fs, Weighting::Wd).ok()
-        } else {
-            None
+        let iso = |a: &[f64], w: Weighting| {
+            indices::iso2631::iso2631_window(a, win.samples.clone(), fs, w).ok()
         };
+        let iso_v = iso(centre_v, Weighting::Wk);
+        let iso_l = if lat { iso(centre_l, Weighting::Wd) } else { None };
         let total = iso_v.as_ref().map(|v| {
             indices::iso2631::vibration_total_value(
                 [
@@ -412,8 +445,8 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
                     continue;
                 };
                 if let Ok(w) = indices::safety::wheel_load_reduction(
-                    &s.tyre_force_n[ia],
-                    &s.tyre_force_n[ib],
+                    win.slice(&s.tyre_force_n[ia]),
+                    win.slice(&s.tyre_force_n[ib]),
                     fs,
                 ) {
                     pairs.push(WheelLoadPair {
@@ -431,7 +464,7 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
         let (mut longest, mut first_t): (Option<f64>, Option<f64>) = (None, None);
         let (mut fmin, mut fmax) = (f64::INFINITY, f64::NEG_INFINITY);
         for (n, f) in s.tyre_names.iter().zip(&s.tyre_force_n) {
-            let Ok(tf) = indices::safety::tyre_force(f, fs, 0.0) else {
+            let Ok(tf) = indices::safety::tyre_force(win.slice(f), fs, 0.0) else {
                 continue;
             };
             fmin = fmin.min(tf.extremes.min);
@@ -440,7 +473,9 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
                 lift_off_tyres.push(n.clone());
                 longest =
                     Some(longest.map_or(tf.lift_off.longest_s, |l| l.max(tf.lift_off.longest_s)));
+                // Run time: the window's start plus the time into it.
                 if let Some(t) = tf.lift_off.first_t_s {
+                    let t = r.time_s.get(win.samples.start).copied().unwrap_or(0.0) + t;
                     first_t = Some(first_t.map_or(t, |u| u.min(t)));
                 }
             }
@@ -448,8 +483,9 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
         let has_tyres = fmin.is_finite();
         let cs = CarSummary {
             car: name.clone(),
-            body_acc_vertical_max_abs_mps2: Some(max_abs(centre_v)),
-            body_acc_lateral_max_abs_mps2: lat.then(|| max_abs(centre_l)),
+            window: win.summary(&r.time_s),
+            body_acc_vertical_max_abs_mps2: any.then(|| max_abs(win.slice(centre_v))),
+            body_acc_lateral_max_abs_mps2: (any && lat).then(|| max_abs(win.slice(centre_l))),
             body_points,
             sperling_vertical: sp_v,
             sperling_lateral: sp_l,
@@ -530,9 +566,14 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
         n_steps: r.n_steps,
         duration_s: duration,
         bridge_acceleration_cutoff_hz: cutoff,
+        car_window: CarWindowRule {
+            kind: window_kind.name(),
+            x_start_m: (window_kind == CarWindowKind::Bridge).then_some(p.bridge_x_m.0),
+            x_end_m: (window_kind == CarWindowKind::Bridge).then_some(p.bridge_x_m.1),
+        },
         points,
         cars,
         indices: idx,
-        warnings: r.warnings.clone(),
+        warnings,
     }
 }
