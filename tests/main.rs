@@ -9,6 +9,7 @@
 //! `coupled_alloc` (a counting global allocator) and `mcap_threads` (the
 //! process's thread count).
 
+mod car_window;
 mod coupled_analytic;
 mod coupled_cases;
 mod coupling_joints;
