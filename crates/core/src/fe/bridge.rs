@@ -11,7 +11,8 @@
 use super::FeError;
 use super::frame::Vec3;
 use super::input::{
-    BracingPattern, BridgeInput, Continuity, ExpansionJoints, FixedEnd, MAX_NODES, PierBase,
+    BracingPattern, BridgeInput, Continuity, DiaphragmKind, ExpansionJoints, FixedEnd, MAX_NODES,
+    PierBase,
 };
 use super::model::{Group, Model, ModelBuilder, NodeRef, PointMass};
 use super::section::{BeamProperties, Section};
@@ -97,6 +98,14 @@ fn positions(
         .collect()
 }
 
+/// The part of a span of length `l` that a diaphragm segment `t` long at
+/// fraction `f` occupies, as fractions: centred on `f`, shifted inside the
+/// span where it would stick out (an end diaphragm lies within the beam).
+fn segment(l: f64, f: f64, t: f64) -> (f64, f64) {
+    let a = (f * l - 0.5 * t).clamp(0.0, (l - t).max(0.0));
+    (a / l, ((a + t) / l).min(1.0))
+}
+
 /// Sorted, de-duplicated fractions in [0, 1].
 fn stations(mut f: Vec<f64>) -> Vec<f64> {
     f.sort_by(f64::total_cmp);
@@ -141,6 +150,22 @@ fn check(b: &BridgeInput) -> Result<(), FeError> {
     if !(b.element_length_m.is_finite() && b.element_length_m > 0.0) {
         return bad(format!("element length {} m", b.element_length_m));
     }
+    for d in &b.diaphragms {
+        if let DiaphragmKind::Segment { thickness_m, .. } = d.kind {
+            let shortest = b
+                .spans_m
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| d.spans.as_ref().is_none_or(|s| s.contains(i)))
+                .map(|(_, l)| *l)
+                .fold(f64::INFINITY, f64::min);
+            if !(thickness_m > 0.0 && thickness_m < shortest) {
+                return bad(format!(
+                    "a diaphragm segment {thickness_m} m thick in a span of {shortest} m"
+                ));
+            }
+        }
+    }
     Ok(())
 }
 
@@ -168,7 +193,7 @@ impl BridgeModel {
             None => vec![0.0],
         };
         let n_spans = b.spans_m.len();
-        let mut support_x = vec![0.0];
+        let mut support_x = vec![b.first_support_x_m];
         for l in &b.spans_m {
             support_x.push(support_x.last().copied().unwrap_or(0.0) + l);
         }
@@ -196,7 +221,15 @@ impl BridgeModel {
                 }
                 for d in &b.diaphragms {
                     if d.spans.as_ref().is_none_or(|s| s.contains(&i)) {
-                        f.extend(&d.span_fractions);
+                        match &d.kind {
+                            DiaphragmKind::Mass { .. } => f.extend(&d.span_fractions),
+                            DiaphragmKind::Segment { thickness_m, .. } => {
+                                for &df in &d.span_fractions {
+                                    let (a, c) = segment(b.spans_m[i], df, *thickness_m);
+                                    f.extend([a, c]);
+                                }
+                            }
+                        }
                     }
                 }
                 if let Some(br) = &b.bracing {
@@ -244,6 +277,31 @@ impl BridgeModel {
         let shear = b.shear_deformation;
         let mass = b.mass_matrix;
 
+        // Diaphragm segments of each span: x range and their section.
+        let segments: Vec<Vec<(f64, f64, BeamProperties)>> = (0..n_spans)
+            .map(|i| {
+                let (x0, l) = (support_x[i], b.spans_m[i]);
+                b.diaphragms
+                    .iter()
+                    .filter(|d| d.spans.as_ref().is_none_or(|s| s.contains(&i)))
+                    .filter_map(|d| match &d.kind {
+                        DiaphragmKind::Segment {
+                            section,
+                            thickness_m,
+                        } => Some((section, *thickness_m, &d.span_fractions)),
+                        DiaphragmKind::Mass { .. } => None,
+                    })
+                    .flat_map(|(section, t, fr)| {
+                        let p = props(section);
+                        fr.iter().map(move |&f| {
+                            let (a, c) = segment(l, f, t);
+                            (x0 + a * l, x0 + c * l, p)
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
+
         // Track beams.
         let mut geometry = Vec::new();
         for (bi, &y) in ys.iter().enumerate() {
@@ -275,10 +333,15 @@ impl BridgeModel {
                     }
                 }
                 for w in nodes.windows(2) {
+                    let xm = 0.5 * (mb.node(w[0]).x + mb.node(w[1]).x);
+                    let section = segments[si]
+                        .iter()
+                        .find(|(a, c, _)| *a < xm && xm < *c)
+                        .map_or(beam_props, |s| s.2);
                     mb.add_beam(
                         NodeRef::at(w[0]),
                         NodeRef::at(w[1]),
-                        beam_props,
+                        section,
                         shear,
                         mass,
                         Group::TrackBeam { beam: bi, span: si },
@@ -410,13 +473,20 @@ impl BridgeModel {
         };
         for (bi, g) in geometry.iter().enumerate() {
             for d in &b.diaphragms {
+                let DiaphragmKind::Mass {
+                    mass_kg,
+                    inertia_kg_m2,
+                } = d.kind
+                else {
+                    continue;
+                };
                 for (si, x) in
                     positions(&b.spans_m, &support_x, d.spans.as_ref(), &d.span_fractions)
                 {
                     mb.add_mass(PointMass {
                         at: NodeRef::at(node_at(g, si, x, &mb)),
-                        mass_kg: d.mass_kg,
-                        inertia_kg_m2: d.inertia_kg_m2,
+                        mass_kg,
+                        inertia_kg_m2,
                         group: Group::TrackBeam { beam: bi, span: si },
                     })?;
                 }
@@ -520,7 +590,8 @@ impl BridgeModel {
 mod tests {
     use super::*;
     use crate::fe::{
-        CrossBeams, Diaphragms, Material, Rectangle, SectionShape, StaticSolver, SupportKind,
+        CrossBeams, DiaphragmKind, Diaphragms, Material, Rectangle, SectionShape, StaticSolver,
+        SupportKind,
     };
 
     /// E, G (ν = 0.2) and ρ of C30 concrete.
@@ -578,8 +649,10 @@ mod tests {
         input.beam_spacing_m = Some(s);
         input.diaphragms = vec![Diaphragms {
             span_fractions: vec![0.25, 0.75],
-            mass_kg: 1500.0,
-            inertia_kg_m2: [0.0; 3],
+            kind: DiaphragmKind::Mass {
+                mass_kg: 1500.0,
+                inertia_kg_m2: [0.0; 3],
+            },
             spans: None,
         }];
         input.cross_beams = vec![CrossBeams {

@@ -134,18 +134,38 @@ pub struct CrossBeams {
     pub spans: Option<Vec<usize>>,
 }
 
-/// Diaphragms of the track beams: rigid point masses on the beam axis at
-/// given positions of every span (or of the listed spans). A beam element
-/// keeps its section undistorted, which is what diaphragms ensure, so only
-/// their mass is modelled.
+/// What a diaphragm adds to the track beam.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DiaphragmKind {
+    /// A rigid point mass on the beam axis: the beam element keeps its
+    /// section undistorted, which is what a diaphragm ensures, so only its
+    /// mass is added.
+    Mass {
+        /// Mass of one diaphragm, kg.
+        mass_kg: f64,
+        /// Its moments of inertia about global x, y, z, kg·m².
+        inertia_kg_m2: [f64; 3],
+    },
+    /// A segment of the track beam `thickness_m` long with its own section
+    /// (the solid section of a hollow beam where the diaphragm fills it):
+    /// stiffness and mass both come from that section.
+    Segment {
+        /// Section of the track beam over the diaphragm.
+        section: Section,
+        /// Length of the segment along the beam, m (centred on the position
+        /// and shifted inside the span where it would stick out).
+        thickness_m: f64,
+    },
+}
+
+/// Diaphragms ("inner cross-beams") of the track beams at given positions
+/// of every span (or of the listed spans).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Diaphragms {
     /// Positions as fractions of the span length, each in [0, 1].
     pub span_fractions: Vec<f64>,
-    /// Mass of one diaphragm, kg.
-    pub mass_kg: f64,
-    /// Its moments of inertia about global x, y, z, kg·m².
-    pub inertia_kg_m2: [f64; 3],
+    /// Point mass or stiff segment.
+    pub kind: DiaphragmKind,
     /// Spans (0-based) that have these diaphragms (`None`: all).
     pub spans: Option<Vec<usize>>,
 }
@@ -170,6 +190,9 @@ pub struct Bracing {
 pub struct BridgeInput {
     /// Span lengths, bearing to bearing, in x order, m (≥ 1 span).
     pub spans_m: Vec<f64>,
+    /// x of the first support line, m (0 unless spans are modelled before
+    /// the judged ones).
+    pub first_support_x_m: f64,
     /// How the spans are connected.
     pub continuity: Continuity,
     /// Section of the track beams.
@@ -223,6 +246,7 @@ impl BridgeInput {
         use Restraint::{Free, Rigid};
         BridgeInput {
             spans_m: vec![span_m],
+            first_support_x_m: 0.0,
             continuity: Continuity::SimplySupported,
             track_beam,
             beam_spacing_m: None,

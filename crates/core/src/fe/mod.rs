@@ -21,8 +21,8 @@ pub use bridge::{BridgeModel, PierGeometry, SpanAxis, TrackBeamGeometry};
 pub use constraint::DofMap;
 pub use frame::Vec3;
 pub use input::{
-    Bearings, Bracing, BracingPattern, BridgeInput, Continuity, CrossBeams, Diaphragms,
-    ExpansionJoints, FixedEnd, MAX_NODES, PierBase, Piers, SupportKind,
+    Bearings, Bracing, BracingPattern, BridgeInput, Continuity, CrossBeams, DiaphragmKind,
+    Diaphragms, ExpansionJoints, FixedEnd, MAX_NODES, PierBase, Piers, SupportKind,
 };
 pub use model::{
     BeamElement, DOFS_PER_NODE, Group, Model, ModelBuilder, NodeRef, PointMass, SpringElement,

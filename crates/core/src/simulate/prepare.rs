@@ -37,8 +37,15 @@ pub struct Prepared {
     pub profiles: ProfileSet,
     /// Fidelity of the vehicle model.
     pub fidelity: Fidelity,
-    /// Extent of the bridge along the track, m.
+    /// Extent of the judged spans along the track, m (what the indices
+    /// judge).
     pub bridge_x_m: (f64, f64),
+    /// Extent of every modelled span (judged and approach) along the
+    /// track, m.
+    pub modelled_x_m: (f64, f64),
+    /// The judged spans as indices of the track tables (approach spans
+    /// before them).
+    pub judged_spans: std::ops::Range<usize>,
     /// Notes for the user (soft events).
     pub warnings: Vec<String>,
 }
@@ -86,7 +93,8 @@ impl Prepared {
         let shapes: Vec<Vec<f64>> = (0..modal.n_modes()).map(|j| modal.shape(j)).collect();
         let track = TrackModes::from_full_vectors(&beams, shapes.len(), |j| &shapes[j])
             .map_err(FeError::Build)?;
-        let points = observation_points(&track, &spec.output, &v)?;
+        let judged_spans = spec.bridge.judged_spans();
+        let points = observation_points(&track, &spec.output, &v, judged_spans.clone())?;
 
         let train_spec = spec.train.as_ref().ok_or_else(|| CaseError::Type {
             file: case.label().to_string(),
@@ -117,7 +125,8 @@ impl Prepared {
         // Tyre positions relative to the train front.
         let (rear, front) = train.tyre_extent_m();
         let ranges = track.span_ranges(beam);
-        let bridge_x_m = (ranges[0].0, ranges[ranges.len() - 1].1);
+        let modelled_x_m = (ranges[0].0, ranges[ranges.len() - 1].1);
+        let bridge_x_m = (ranges[judged_spans.start].0, ranges[judged_spans.end - 1].1);
 
         let solver = &spec.solver;
         let dt = match solver.dt_s {
@@ -154,7 +163,9 @@ impl Prepared {
                 }
             }
         };
-        let start = bridge_x_m.0 - solver.approach_m - front;
+        // The train starts on rigid ground before the first modelled span
+        // and the run ends when its last tyre has left the judged spans.
+        let start = modelled_x_m.0 - solver.approach_m - front;
         let exit = bridge_x_m.1 - rear;
         let window = window::build(&law, start, exit, dt, solver.tail_s, solver.max_steps).map_err(
             |e| match e {
@@ -205,6 +216,8 @@ impl Prepared {
             profiles,
             fidelity: solver.fidelity,
             bridge_x_m,
+            modelled_x_m,
+            judged_spans,
             warnings,
         })
     }

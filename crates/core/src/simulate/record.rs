@@ -31,8 +31,10 @@ pub enum PointRole {
 pub struct PointDef {
     /// Track beam index.
     pub beam: usize,
-    /// Span index.
+    /// Span index among the judged spans (the span of `s0-mid` is 0).
     pub span: usize,
+    /// Span index in the track tables (approach spans included).
+    pub track_span: usize,
     /// Name, unique per beam (e.g. `s0-mid`).
     pub name: String,
     /// Position along the track, m.
@@ -43,17 +45,26 @@ pub struct PointDef {
     pub role: PointRole,
 }
 
-/// The default points: each span's ends, quarter points and mid-span, on
-/// every beam; plus the `[output]` points.
+/// The default points: each judged span's ends, quarter points and
+/// mid-span, on every beam; plus the `[output]` points. `judged` are the
+/// judged spans as indices of the track tables (the others are modelled
+/// approach spans, which get no points); span indices and positions in
+/// `[output]` refer to the judged spans.
 pub fn observation_points(
     track: &TrackModes,
     out: &OutputSpec,
     v: &Validator<'_>,
+    judged: std::ops::Range<usize>,
 ) -> Result<Vec<PointDef>, CaseError> {
     let mut pts = Vec::new();
+    let offset = judged.start;
+    let judged_ranges = |beam: usize| -> Vec<(f64, f64)> {
+        let all = track.span_ranges(beam);
+        all[judged.start.min(all.len())..judged.end.min(all.len())].to_vec()
+    };
     if out.default_points {
         for beam in 0..track.n_beams() {
-            for (span, (x0, x1)) in track.span_ranges(beam).into_iter().enumerate() {
+            for (span, (x0, x1)) in judged_ranges(beam).into_iter().enumerate() {
                 let l = x1 - x0;
                 for (f, role, label) in [
                     (0.0, PointRole::Start, "start"),
@@ -65,6 +76,7 @@ pub fn observation_points(
                     pts.push(PointDef {
                         beam,
                         span,
+                        track_span: span + offset,
                         name: format!("s{span}-{label}"),
                         x_m: x0 + f * l,
                         span_length_m: l,
@@ -83,21 +95,29 @@ pub fn observation_points(
                 format!("the bridge has {} track beam(s) (0-based)", track.n_beams()),
             ));
         }
-        let ranges = track.span_ranges(p.beam);
+        let ranges = judged_ranges(p.beam);
         let (span, x) = match (p.x_m, p.span, p.fraction) {
             (Some(x), _, _) => {
-                let span = track.locate(p.beam, x).map(|l| l.span).ok_or_else(|| {
-                    v.error(
-                        &format!("{path}.x_m"),
-                        x,
-                        format!(
-                            "must lie on the bridge, between {} and {} m",
-                            ranges[0].0,
-                            ranges[ranges.len() - 1].1
-                        ),
-                    )
-                })?;
-                (span, x)
+                let end = ranges.last().map_or(f64::NAN, |r| r.1);
+                let span = track
+                    .locate(p.beam, x)
+                    .map(|l| l.span)
+                    // The end of the last judged span is on the bridge even
+                    // where an approach span starts there.
+                    .map(|s| if x == end { s.min(judged.end - 1) } else { s })
+                    .filter(|s| judged.contains(s))
+                    .ok_or_else(|| {
+                        v.error(
+                            &format!("{path}.x_m"),
+                            x,
+                            format!(
+                                "must lie on the bridge, between {} and {} m",
+                                ranges[0].0,
+                                ranges[ranges.len() - 1].1
+                            ),
+                        )
+                    })?;
+                (span - offset, x)
             }
             (None, Some(s), Some(f)) => {
                 let (x0, x1) = *ranges.get(s).ok_or_else(|| {
@@ -126,6 +146,7 @@ pub fn observation_points(
         pts.push(PointDef {
             beam: p.beam,
             span,
+            track_span: span + offset,
             name,
             x_m: x,
             span_length_m: x1 - x0,
@@ -270,7 +291,7 @@ impl Recorder {
             .iter()
             .map(|p| {
                 track
-                    .fields_in_span(p.beam, p.span, p.x_m)
+                    .fields_in_span(p.beam, p.track_span, p.x_m)
                     .unwrap_or_else(|| vec![PointFields::default(); track.n_modes()])
             })
             .collect();

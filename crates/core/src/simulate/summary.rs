@@ -5,6 +5,7 @@
 use super::prepare::Prepared;
 use super::record::PointRole;
 use super::run::RunResult;
+use super::statics::JointStep;
 use crate::case::vehicle::TyreKind;
 use crate::indices::limits::{IndexKind, IndexValue};
 use crate::indices::{self, Direction, Weighting};
@@ -132,6 +133,25 @@ pub struct BodyPointSummary {
     pub acc_lateral_max_abs_mps2: Option<f64>,
 }
 
+/// What the indices judge: the judged spans, and the modelled approach
+/// spans beyond them (`[bridge.approach]`), which carry the train but are
+/// not judged.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StructureSummary {
+    /// Number of judged spans (`bridge.spans_m`).
+    pub judged_spans: usize,
+    /// Extent of the judged spans along the track, m.
+    pub judged_x_m: [f64; 2],
+    /// Modelled approach spans at each end.
+    pub approach_spans_per_end: usize,
+    /// What carries the outer end of the approach spans (`"abutment"`,
+    /// `"pier"`), `null` without approach spans.
+    pub approach_outer_support: Option<&'static str>,
+    /// Extent of every modelled span along the track, m; beyond it the
+    /// track is rigid ground.
+    pub modelled_x_m: [f64; 2],
+}
+
 /// The whole summary.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -161,6 +181,11 @@ pub struct Summary {
     pub duration_s: f64,
     /// Cut-off of the bridge-acceleration low-pass filter, Hz.
     pub bridge_acceleration_cutoff_hz: f64,
+    /// Judged and modelled spans.
+    pub structure: StructureSummary,
+    /// Static steps of the contact surfaces at every joint of the train's
+    /// track beam under the standing train.
+    pub joints: Vec<JointStep>,
     /// Observation points.
     pub points: Vec<PointSummary>,
     /// Cars.
@@ -232,7 +257,8 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
     // Bridge indices per beam and span: the worst point of the span.
     let n_beams = p.track.n_beams();
     for beam in 0..n_beams {
-        for (span, (x0, x1)) in p.track.span_ranges(beam).into_iter().enumerate() {
+        let ranges = p.track.span_ranges(beam);
+        for (span, (x0, x1)) in ranges[p.judged_spans.clone()].iter().copied().enumerate() {
             let l = x1 - x0;
             let at: Vec<(usize, &PointSummary)> = points
                 .iter()
@@ -530,6 +556,22 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
         n_steps: r.n_steps,
         duration_s: duration,
         bridge_acceleration_cutoff_hz: cutoff,
+        structure: StructureSummary {
+            judged_spans: spec.bridge.spans_m.len(),
+            judged_x_m: [p.bridge_x_m.0, p.bridge_x_m.1],
+            approach_spans_per_end: spec.bridge.approach_spans_per_end(),
+            approach_outer_support: spec
+                .bridge
+                .approach
+                .as_ref()
+                .filter(|a| a.spans_per_end > 0)
+                .map(|a| match a.outer_support {
+                    crate::fe::SupportKind::Abutment => "abutment",
+                    crate::fe::SupportKind::Pier => "pier",
+                }),
+            modelled_x_m: [p.modelled_x_m.0, p.modelled_x_m.1],
+        },
+        joints: r.statics.joints.clone(),
         points,
         cars,
         indices: idx,

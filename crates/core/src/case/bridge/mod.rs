@@ -12,7 +12,9 @@ pub mod spec;
 mod validate;
 
 pub use resolve::{explain, resolve};
-pub use spec::{BearingSpec, BracingSpec, BridgeSpec, CrossBeamSpec, DiaphragmSpec, PiersSpec};
+pub use spec::{
+    ApproachSpec, BearingSpec, BracingSpec, BridgeSpec, CrossBeamSpec, DiaphragmSpec, PiersSpec,
+};
 pub use validate::validate;
 
 /// A minimal valid bridge (one 22 m box beam on rigid bearings) as TOML,

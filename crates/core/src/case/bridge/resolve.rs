@@ -6,7 +6,8 @@
 use super::spec::BearingSpec;
 use crate::case::{CaseError, CaseSpec, Validator, sections};
 use crate::fe::{
-    Bearings, Bracing, BridgeInput, CrossBeams, Diaphragms, FeError, Piers, Restraint, SupportKind,
+    Bearings, Bracing, BridgeInput, CrossBeams, DiaphragmKind, Diaphragms, FeError, Piers,
+    Restraint, SupportKind,
 };
 
 /// The bridge of `spec` as the FE model takes it. The defaults that need
@@ -54,12 +55,50 @@ pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseEr
         }
         _ => None,
     };
-    let supports = b.support_kinds();
-    let n_piers = supports.iter().filter(|k| **k == SupportKind::Pier).count();
+    // Approach spans repeat the end spans outwards: supports, pier heights
+    // and the span lists of cross-beams and diaphragms follow.
+    let n_ap = b.approach_spans_per_end();
+    let n_j = b.spans_m.len();
+    let judged_kinds = b.support_kinds();
+    let n_judged_piers = judged_kinds
+        .iter()
+        .filter(|k| **k == SupportKind::Pier)
+        .count();
+    let approach_kinds: Vec<SupportKind> = match &b.approach {
+        Some(a) if n_ap > 0 => std::iter::once(a.outer_support)
+            .chain(std::iter::repeat_n(SupportKind::Pier, n_ap - 1))
+            .collect(),
+        _ => Vec::new(),
+    };
+    let approach_piers = approach_kinds
+        .iter()
+        .filter(|k| **k == SupportKind::Pier)
+        .count();
+    let mut supports = approach_kinds.clone();
+    supports.extend(&judged_kinds);
+    supports.extend(approach_kinds.iter().rev());
+    let mut spans_m = vec![b.spans_m[0]; n_ap];
+    spans_m.extend(&b.spans_m);
+    spans_m.extend(std::iter::repeat_n(b.spans_m[n_j - 1], n_ap));
+    let remap = |list: &Option<Vec<usize>>| -> Option<Vec<usize>> {
+        list.as_ref().map(|l| {
+            let mut out: Vec<usize> = l.iter().map(|i| i + n_ap).collect();
+            if l.contains(&0) {
+                out.extend(0..n_ap);
+            }
+            if l.contains(&(n_j - 1)) {
+                out.extend(n_ap + n_j..2 * n_ap + n_j);
+            }
+            out.sort_unstable();
+            out.dedup();
+            out
+        })
+    };
     let piers = match &b.piers {
-        Some(p) => Some(Piers {
-            // One height for all piers, or one per pier support.
-            heights_m: (0..n_piers)
+        Some(p) => {
+            // One height for all piers, or one per (judged) pier support;
+            // approach piers take the height of the adjacent end pier.
+            let judged: Vec<f64> = (0..n_judged_piers)
                 .map(|i| {
                     p.heights_m
                         .get(i)
@@ -67,13 +106,23 @@ pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseEr
                         .copied()
                         .unwrap_or(0.0)
                 })
-                .collect(),
-            section: sections::resolve(spec, v, "bridge.piers.section", &p.section)?,
-            cap_height_m: p.cap_height_m,
-            cap_mass_kg: p.cap_mass_kg,
-            cap_inertia_kg_m2: p.cap_inertia_kg_m2,
-            base: p.base,
-        }),
+                .collect();
+            let (first, last) = (
+                judged.first().copied().unwrap_or(0.0),
+                judged.last().copied().unwrap_or(0.0),
+            );
+            let mut heights_m = vec![first; approach_piers];
+            heights_m.extend(&judged);
+            heights_m.extend(std::iter::repeat_n(last, approach_piers));
+            Some(Piers {
+                heights_m,
+                section: sections::resolve(spec, v, "bridge.piers.section", &p.section)?,
+                cap_height_m: p.cap_height_m,
+                cap_mass_kg: p.cap_mass_kg,
+                cap_inertia_kg_m2: p.cap_inertia_kg_m2,
+                base: p.base,
+            })
+        }
         None => None,
     };
     let cross_beams = b
@@ -90,7 +139,34 @@ pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseEr
                 )?,
                 span_fractions: c.span_fractions.clone(),
                 z_offset_m: c.z_offset_m,
-                spans: c.spans.clone(),
+                spans: remap(&c.spans),
+            })
+        })
+        .collect::<Result<_, CaseError>>()?;
+    let diaphragms = b
+        .diaphragms
+        .iter()
+        .enumerate()
+        .map(|(i, d)| {
+            let kind = match (&d.section, d.thickness_m) {
+                (Some(sec), Some(t)) => DiaphragmKind::Segment {
+                    section: sections::resolve(
+                        spec,
+                        v,
+                        &format!("bridge.diaphragms[{i}].section"),
+                        sec,
+                    )?,
+                    thickness_m: t,
+                },
+                _ => DiaphragmKind::Mass {
+                    mass_kg: d.mass_kg.unwrap_or(0.0),
+                    inertia_kg_m2: d.inertia_kg_m2.unwrap_or_default(),
+                },
+            };
+            Ok(Diaphragms {
+                span_fractions: d.span_fractions.clone(),
+                kind,
+                spans: remap(&d.spans),
             })
         })
         .collect::<Result<_, CaseError>>()?;
@@ -105,7 +181,8 @@ pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseEr
         None => None,
     };
     Ok(BridgeInput {
-        spans_m: b.spans_m.clone(),
+        first_support_x_m: -(n_ap as f64) * b.spans_m[0],
+        spans_m,
         continuity: b.continuity,
         track_beam,
         beam_spacing_m,
@@ -119,16 +196,7 @@ pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseEr
         bearings: bearings(&b.bearings, offset_below_axis_m),
         piers,
         cross_beams,
-        diaphragms: b
-            .diaphragms
-            .iter()
-            .map(|d| Diaphragms {
-                span_fractions: d.span_fractions.clone(),
-                mass_kg: d.mass_kg,
-                inertia_kg_m2: d.inertia_kg_m2,
-                spans: d.spans.clone(),
-            })
-            .collect(),
+        diaphragms,
         bracing,
         expansion_joints: b.expansion_joints,
     })

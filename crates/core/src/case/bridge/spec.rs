@@ -143,20 +143,30 @@ pub struct CrossBeamSpec {
     pub spans: Option<Vec<usize>>,
 }
 
-/// Diaphragms (inner cross-beams) of the track beams: rigid point masses
-/// on the beam axis at given positions of every span (or of the listed
-/// spans). A beam element keeps its section undistorted, which is what
-/// diaphragms ensure, so only their mass is modelled.
+/// Diaphragms (inner cross-beams) of the track beams at given positions of
+/// every span (or of the listed spans): either a rigid point mass on the
+/// beam axis (`mass_kg`: the beam element keeps its section undistorted,
+/// which is what a diaphragm ensures, so only its mass is added), or a
+/// segment of the beam `thickness_m` long with its own `section` (the solid
+/// section where the diaphragm fills a hollow beam: stiffness and mass).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DiaphragmSpec {
     /// Positions as fractions of the span length, each in [0, 1].
     pub span_fractions: Vec<f64>,
-    /// Mass of one diaphragm, kg (> 0).
-    pub mass_kg: f64,
-    /// Its moments of inertia about global x, y, z, kg·m² (default zeros).
+    /// Mass of one diaphragm as a point mass, kg (> 0; not with `section`).
     #[serde(default)]
-    pub inertia_kg_m2: [f64; 3],
+    pub mass_kg: Option<f64>,
+    /// Its moments of inertia about global x, y, z, kg·m² (default zeros;
+    /// with `mass_kg`).
+    #[serde(default)]
+    pub inertia_kg_m2: Option<[f64; 3]>,
+    /// Section of the track beam over the diaphragm (with `thickness_m`).
+    #[serde(default)]
+    pub section: Option<String>,
+    /// Length of the diaphragm along the beam, m (with `section`).
+    #[serde(default)]
+    pub thickness_m: Option<f64>,
     /// Spans (0-based) that have these diaphragms (default all).
     #[serde(default)]
     pub spans: Option<Vec<usize>>,
@@ -180,6 +190,27 @@ pub struct BracingSpec {
     /// Add transverse struts at the panel points (default false).
     #[serde(default)]
     pub struts: bool,
+}
+
+/// Approach spans: neighbouring spans of the viaduct modelled beyond the
+/// judged ones, so that the train arrives on and leaves onto what the real
+/// line has (`[bridge.approach]`). They repeat the adjacent end span (length,
+/// section, bearings, piers, cross-beams, diaphragms, bracing, expansion
+/// joints) and stand on the same end piers; indices judge only the spans of
+/// `spans_m`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ApproachSpec {
+    /// Modelled spans at each end (0 to 10; 0 = none).
+    pub spans_per_end: usize,
+    /// What carries the outer end of the outermost approach span:
+    /// `"abutment"` (default) or `"pier"`.
+    #[serde(default = "abutment")]
+    pub outer_support: SupportKind,
+}
+
+fn abutment() -> SupportKind {
+    SupportKind::Abutment
 }
 
 /// The bridge: spans, track beams and what supports them.
@@ -247,6 +278,9 @@ pub struct BridgeSpec {
     /// `"lateral-coupled"`.
     #[serde(default)]
     pub expansion_joints: ExpansionJoints,
+    /// Modelled approach spans beyond the judged ones (optional).
+    #[serde(default)]
+    pub approach: Option<ApproachSpec>,
 }
 
 fn one() -> usize {
@@ -265,7 +299,19 @@ impl BridgeSpec {
         self.spans_m.iter().sum()
     }
 
-    /// The support kinds, resolved against the defaults.
+    /// Approach spans at each end (0 without `[bridge.approach]`).
+    pub fn approach_spans_per_end(&self) -> usize {
+        self.approach.as_ref().map_or(0, |a| a.spans_per_end)
+    }
+
+    /// The judged spans as indices of the modelled spans (approach spans
+    /// first): `n..n + spans_m.len()` with n approach spans per end.
+    pub fn judged_spans(&self) -> std::ops::Range<usize> {
+        let n = self.approach_spans_per_end();
+        n..n + self.spans_m.len()
+    }
+
+    /// The support kinds of the judged spans, resolved against the defaults.
     pub fn support_kinds(&self) -> Vec<SupportKind> {
         match &self.supports {
             Some(s) => s.clone(),

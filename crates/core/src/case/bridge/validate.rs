@@ -154,13 +154,46 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
     for (i, d) in b.diaphragms.iter().enumerate() {
         let p = format!("bridge.diaphragms[{i}]");
         span_fractions(v, &format!("{p}.span_fractions"), &d.span_fractions)?;
-        v.positive(&format!("{p}.mass_kg"), d.mass_kg, "a mass in kg")?;
-        for (j, x) in d.inertia_kg_m2.iter().enumerate() {
-            v.non_negative(
-                &format!("{p}.inertia_kg_m2[{j}]"),
-                *x,
-                "a mass moment of inertia in kg·m²",
-            )?;
+        match (d.mass_kg, &d.section, d.thickness_m) {
+            (Some(m), None, None) => {
+                v.positive(&format!("{p}.mass_kg"), m, "a mass in kg")?;
+                for (j, x) in d.inertia_kg_m2.unwrap_or_default().iter().enumerate() {
+                    v.non_negative(
+                        &format!("{p}.inertia_kg_m2[{j}]"),
+                        *x,
+                        "a mass moment of inertia in kg·m²",
+                    )?;
+                }
+            }
+            (None, Some(sec), Some(t)) => {
+                sections::check_ref(spec, v, &format!("{p}.section"), sec)?;
+                let shortest = b
+                    .spans_m
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| d.spans.as_ref().is_none_or(|s| s.contains(i)))
+                    .map(|(_, l)| *l)
+                    .fold(f64::INFINITY, f64::min);
+                v.check(
+                    t > 0.0 && t < shortest,
+                    &format!("{p}.thickness_m"),
+                    t,
+                    format!("must be a length in metres above 0 and below the span ({shortest} m)"),
+                )?;
+                v.check(
+                    d.inertia_kg_m2.is_none(),
+                    &format!("{p}.inertia_kg_m2"),
+                    "[…]",
+                    "goes with mass_kg: a diaphragm with a section takes its inertia from the section",
+                )?;
+            }
+            _ => {
+                return Err(v.error(
+                    &p,
+                    "{…}",
+                    "give either mass_kg (a point mass), or section together with thickness_m (a stiff segment of the beam)",
+                ));
+            }
         }
         span_list(
             v,
@@ -168,6 +201,29 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
             d.spans.as_deref(),
             b.spans_m.len(),
         )?;
+    }
+    if let Some(a) = &b.approach {
+        let n = a.spans_per_end;
+        v.check(
+            n <= 10,
+            "bridge.approach.spans_per_end",
+            n,
+            "must be a number of spans from 0 to 10",
+        )?;
+        if n > 0 {
+            v.check(
+                b.continuity == Continuity::SimplySupported,
+                "bridge.approach.spans_per_end",
+                n,
+                "approach spans repeat simply supported end spans: they need continuity = \"simply-supported\"",
+            )?;
+            v.check(
+                kinds.first() == Some(&SupportKind::Pier) && kinds.last() == Some(&SupportKind::Pier),
+                "bridge.approach.spans_per_end",
+                n,
+                "approach spans stand on the bridge's end piers: both end supports must be \"pier\" (bridge.supports)",
+            )?;
+        }
     }
     if let Some(br) = &b.bracing {
         v.check(
@@ -186,7 +242,9 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
         v.finite("bridge.bracing.z_offset_m", br.z_offset_m)?;
     }
     // Rough node count before meshing (the mesh itself re-checks).
-    let total: f64 = b.spans_m.iter().sum::<f64>() * b.track_beams as f64 / b.element_length_m;
+    let modelled = b.total_length_m()
+        + b.approach_spans_per_end() as f64 * (b.spans_m[0] + b.spans_m[b.spans_m.len() - 1]);
+    let total: f64 = modelled * b.track_beams as f64 / b.element_length_m;
     v.check(
         total < MAX_NODES as f64,
         "bridge.element_length_m",
