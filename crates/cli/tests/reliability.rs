@@ -48,3 +48,23 @@ fn many_modes_do_not_panic_the_eigensolver() {
         );
     }
 }
+
+#[test]
+fn jobs_above_the_limit_are_refused_at_once() {
+    // --jobs 100000 spawned thousands of threads and did not exit.
+    let dir = tempfile::tempdir().unwrap();
+    let grid = write(dir.path(), "grid.toml", "base_case = \"none.toml\"\n");
+    let out = cli(&[
+        "sweep".as_ref(),
+        grid.as_os_str(),
+        "--jobs".as_ref(),
+        "100000".as_ref(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("1..=256"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}

@@ -23,8 +23,8 @@ pub struct Args {
     /// studies/speed.shard-i-of-n/).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Worker threads (default: all cores). Results do not depend on it.
-    #[arg(long, short = 'j', value_parser = clap::value_parser!(u32).range(1..))]
+    /// Worker threads, 1 to 256 (default: all cores). Results do not depend on it.
+    #[arg(long, short = 'j', value_parser = clap::value_parser!(u32).range(1..=monorail_vbi_core::sweep::MAX_JOBS as i64))]
     pub jobs: Option<u32>,
     /// MCAP file per case in DIR/cases/: none, summary or full.
     #[arg(long, default_value = "summary")]

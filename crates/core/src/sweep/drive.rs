@@ -11,11 +11,22 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
+/// The most worker threads a sweep takes: each case runs on one thread, so
+/// more than the cores only costs memory; this bounds a mistyped `--jobs`.
+pub const MAX_JOBS: usize = 256;
+
 /// The worker threads (`jobs`, or all cores for 0) and a rayon pool of
 /// that many threads, owned by one sweep call (never the global pool).
+/// More than [`MAX_JOBS`] is refused.
 pub(super) fn build_pool(jobs: usize) -> Result<(usize, rayon::ThreadPool), SweepError> {
+    if jobs > MAX_JOBS {
+        return Err(SweepError::TooManyJobs {
+            jobs,
+            max: MAX_JOBS,
+        });
+    }
     let jobs = if jobs == 0 {
-        std::thread::available_parallelism().map_or(1, |n| n.get())
+        std::thread::available_parallelism().map_or(1, |n| n.get().min(MAX_JOBS))
     } else {
         jobs
     };
@@ -167,5 +178,21 @@ pub(super) fn run_timed(
             row: CaseRow::new(),
             elapsed,
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jobs_are_bounded() {
+        let e = build_pool(100_000).err().unwrap();
+        assert!(e.is_input_error());
+        assert_eq!(
+            e.to_string(),
+            "jobs = 100000: at most 256 worker threads (each case runs on one thread)"
+        );
+        assert_eq!(build_pool(2).unwrap().0, 2);
     }
 }

@@ -55,6 +55,14 @@ pub enum SweepError {
         /// What it clashes with.
         with: String,
     },
+    /// More worker threads asked for than [`super::MAX_JOBS`].
+    #[error("jobs = {jobs}: at most {max} worker threads (each case runs on one thread)")]
+    TooManyJobs {
+        /// Requested threads.
+        jobs: usize,
+        /// The limit.
+        max: usize,
+    },
     /// The thread pool cannot be built.
     #[error("cannot start {jobs} worker threads: {message}")]
     Pool {
@@ -116,7 +124,10 @@ impl SweepError {
     pub fn is_input_error(&self) -> bool {
         matches!(
             self,
-            SweepError::Grid(_) | SweepError::Point(_) | SweepError::OutDir { .. }
+            SweepError::Grid(_)
+                | SweepError::Point(_)
+                | SweepError::OutDir { .. }
+                | SweepError::TooManyJobs { .. }
         )
     }
 

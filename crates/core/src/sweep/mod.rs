@@ -81,6 +81,7 @@ pub mod shard;
 #[cfg(test)]
 mod testing;
 
+pub use drive::MAX_JOBS;
 pub use error::{InvalidPoint, SweepError};
 pub use execute::run;
 #[cfg(any(test, feature = "fake-runner"))]
