@@ -324,21 +324,27 @@ impl Recorder {
         self.time_s.push(view.t_s);
         self.position_m.push(view.position_m);
         self.speed_mps.push(view.speed_mps);
-        let dot = |f: &[PointFields], get: fn(&PointFields) -> f64, q: &[f64]| -> f64 {
-            f.iter().zip(q).map(|(pf, qi)| get(pf) * qi).sum()
-        };
+        // The ten readings of a point in one pass over the modes: ten
+        // independent sums, each accumulated in mode order as a plain
+        // `sum()` would (so the values are unchanged), but without the
+        // latency of ten dependent chains run one after another.
+        let zero: f64 = std::iter::empty::<f64>().sum();
         for (i, f) in self.fields.iter().enumerate() {
+            let mut acc = [zero; 10];
+            for (((pf, &q), &qd), &qdd) in f.iter().zip(view.q).zip(view.qd).zip(view.qdd) {
+                acc[0] += pf.uy * q;
+                acc[1] += pf.uz * q;
+                acc[2] += pf.rx * q;
+                acc[3] += pf.ry * q;
+                acc[4] += pf.uy * qd;
+                acc[5] += pf.uz * qd;
+                acc[6] += pf.rx * qd;
+                acc[7] += pf.uy * qdd;
+                acc[8] += pf.uz * qdd;
+                acc[9] += pf.rx * qdd;
+            }
             let c = &mut self.cur_points[i];
-            c[0] = dot(f, |p| p.uy, view.q);
-            c[1] = dot(f, |p| p.uz, view.q);
-            c[2] = dot(f, |p| p.rx, view.q);
-            c[3] = dot(f, |p| p.ry, view.q);
-            c[4] = dot(f, |p| p.uy, view.qd);
-            c[5] = dot(f, |p| p.uz, view.qd);
-            c[6] = dot(f, |p| p.rx, view.qd);
-            c[7] = dot(f, |p| p.uy, view.qdd);
-            c[8] = dot(f, |p| p.uz, view.qdd);
-            c[9] = dot(f, |p| p.rx, view.qdd);
+            c[..10].copy_from_slice(&acc);
             let s = &mut self.points[i];
             s.disp_lateral_m.push(c[0]);
             s.disp_vertical_m.push(c[1]);

@@ -98,6 +98,12 @@ fn car_blocks(
     Ok((col_major(&v_inv), h, imek_t))
 }
 
+/// Whether the Woodbury form on the contacts (~2n_c²n_m + n_c³ per step)
+/// costs less than the Schur complement on the modes (~n_m²n_c + n_m³).
+fn woodbury_is_cheaper(fm: f64, fc: f64) -> bool {
+    2.0 * fc * fc * fm + fc.powi(3) < fm * fm * fc + fm.powi(3)
+}
+
 fn invert(m: &DMatrix<f64>, what: &str) -> Result<DMatrix<f64>, SimError> {
     m.clone()
         .try_inverse()
@@ -146,9 +152,20 @@ pub(super) struct StepSolve {
     sol: Mat<f64>,
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
-    /// Woodbury path: whether it is used, A⁻¹Ψ, the capacitance matrix and
-    /// its permutation and right-hand side.
+    /// Which elimination: Woodbury forced (`woodbury`), Schur forced, or
+    /// (`auto`) the cheaper of the two for the contacts on the bridge at
+    /// each step.
     woodbury: bool,
+    auto: bool,
+    /// The contacts on the bridge and in contact this step, and the columns
+    /// of Ψ and Y of those contacts only (off-bridge contacts have ψ = b = 0
+    /// and add nothing to S or to the capacitance matrix, so both products
+    /// run over the n_on contacts that do).
+    on_idx: Vec<usize>,
+    psi_on: Mat<f64>,
+    y_on: Mat<f64>,
+    /// Woodbury path: A⁻¹Ψ (on-bridge columns), the capacitance matrix and
+    /// its permutation and right-hand side.
     w1: Mat<f64>,
     cap: Mat<f64>,
     cperm: Vec<usize>,
@@ -204,14 +221,15 @@ impl StepSolve {
         // Schur on the modes costs ~n_m²n_c + n_m³ per step, Woodbury on
         // the contacts ~2n_c²n_m + n_c³: take the cheaper.
         let (fm, fc) = (nm as f64, nc as f64);
+        let auto = sys.elimination == Elimination::Auto;
         let woodbury = nm > 0
             && nc > 0
             && match sys.elimination {
-                Elimination::Auto => 2.0 * fc * fc * fm + fc.powi(3) < fm * fm * fc + fm.powi(3),
+                Elimination::Auto => woodbury_is_cheaper(fm, fc),
                 Elimination::Modes => false,
                 Elimination::Contacts => true,
             };
-        let (wn, wc) = if woodbury { (nm, nc) } else { (0, 0) };
+        let (wn, wc) = if woodbury || auto { (nm, nc) } else { (0, 0) };
         let dim = nm.max(wc);
         let lu_req = faer::linalg::lu::partial_pivoting::factor::lu_in_place_scratch::<usize, f64>(
             dim,
@@ -236,6 +254,10 @@ impl StepSolve {
             perm: vec![0; nm],
             perm_inv: vec![0; nm],
             woodbury,
+            auto,
+            on_idx: Vec::with_capacity(nc),
+            psi_on: Mat::zeros(nm, nc),
+            y_on: Mat::zeros(nm, nc),
             w1: Mat::zeros(wn, wc),
             cap: Mat::zeros(wc, wc),
             cperm: vec![0; wc],
@@ -343,10 +365,17 @@ impl StepSolve {
                     Par::Seq,
                 );
             }
-            if self.woodbury {
-                self.solve_woodbury(&contacts.psi, &mut rhs[..nm])
+            self.gather_on(contacts);
+            let n_on = self.on_idx.len() as f64;
+            let woodbury = if self.auto {
+                woodbury_is_cheaper(nm as f64, n_on)
             } else {
-                self.solve_schur(&contacts.psi, &mut rhs[..nm])
+                self.woodbury
+            };
+            if woodbury {
+                self.solve_woodbury(&mut rhs[..nm])
+            } else {
+                self.solve_schur(&mut rhs[..nm])
             }
         };
         if !dq_ok {
@@ -369,10 +398,29 @@ impl StepSolve {
         true
     }
 
+    /// Copies the columns of Ψ and Y of the contacts on the bridge and in
+    /// contact into `psi_on`, `y_on` (in contact order).
+    fn gather_on(&mut self, contacts: &Contacts) {
+        self.on_idx.clear();
+        for (i, (&on, &active)) in contacts.on.iter().zip(&contacts.active).enumerate() {
+            if on && active {
+                let j = self.on_idx.len();
+                self.psi_on
+                    .col_as_slice_mut(j)
+                    .copy_from_slice(contacts.psi.col_as_slice(i));
+                self.y_on
+                    .col_as_slice_mut(j)
+                    .copy_from_slice(self.y.col_as_slice(i));
+                self.on_idx.push(i);
+            }
+        }
+    }
+
     /// Solves S Δq = r in place with S = A_b + Ψ Yᵀ formed and factored
-    /// (cost O(n_m² n_c + n_m³)). Returns false if S is singular.
-    fn solve_schur(&mut self, psi: &Mat<f64>, r: &mut [f64]) -> bool {
+    /// (cost O(n_m² n_on + n_m³)). Returns false if S is singular.
+    fn solve_schur(&mut self, r: &mut [f64]) -> bool {
         let nm = self.a_b.len();
+        let n_on = self.on_idx.len();
         self.s.fill(0.0);
         for m in 0..nm {
             self.s[(m, m)] = self.a_b[m];
@@ -380,8 +428,8 @@ impl StepSolve {
         faer::linalg::matmul::matmul(
             self.s.as_mut(),
             faer::Accum::Add,
-            psi.as_ref(),
-            self.y.as_ref().transpose(),
+            self.psi_on.as_ref().subcols(0, n_on),
+            self.y_on.as_ref().subcols(0, n_on).transpose(),
             1.0,
             Par::Seq,
         );
@@ -417,34 +465,36 @@ impl StepSolve {
     /// Solves S Δq = r in place by the Woodbury identity on the diagonal
     /// A_b: S⁻¹ = A⁻¹ − A⁻¹Ψ (I + YᵀA⁻¹Ψ)⁻¹ YᵀA⁻¹ (cost O(n_c² n_m + n_c³),
     /// cheaper than the Schur form when there are more modes than
-    /// contacts). Returns false if the capacitance matrix is singular.
-    fn solve_woodbury(&mut self, psi_all: &Mat<f64>, r: &mut [f64]) -> bool {
+    /// contacts), over the n_on contacts on the bridge. Returns false if
+    /// the capacitance matrix is singular.
+    fn solve_woodbury(&mut self, r: &mut [f64]) -> bool {
         let nm = self.a_b.len();
-        let nc = psi_all.ncols();
+        let nc = self.on_idx.len();
         for c in 0..nc {
-            let psi = psi_all.col_as_slice(c);
+            let psi = self.psi_on.col_as_slice(c);
             let w = self.w1.col_as_slice_mut(c);
             for m in 0..nm {
                 w[m] = psi[m] / self.a_b[m];
             }
         }
-        self.cap.fill(0.0);
+        let mut cap = self.cap.as_mut().submatrix_mut(0, 0, nc, nc);
+        cap.fill(0.0);
         for c in 0..nc {
-            self.cap[(c, c)] = 1.0;
+            cap[(c, c)] = 1.0;
         }
         faer::linalg::matmul::matmul(
-            self.cap.as_mut(),
+            cap.as_mut(),
             faer::Accum::Add,
-            self.y.as_ref().transpose(),
-            self.w1.as_ref(),
+            self.y_on.as_ref().subcols(0, nc).transpose(),
+            self.w1.as_ref().subcols(0, nc),
             1.0,
             Par::Seq,
         );
         let stack = MemStack::new(&mut self.stack);
         faer::linalg::lu::partial_pivoting::factor::lu_in_place(
-            self.cap.as_mut(),
-            &mut self.cperm,
-            &mut self.cperm_inv,
+            cap.as_mut(),
+            &mut self.cperm[..nc],
+            &mut self.cperm_inv[..nc],
             Par::Seq,
             stack,
             Default::default(),
@@ -459,21 +509,22 @@ impl StepSolve {
             r[m] /= self.a_b[m];
         }
         {
-            let t = self.csol.col_as_slice_mut(0);
+            let t = &mut self.csol.col_as_slice_mut(0)[..nc];
             for (c, tc) in t.iter_mut().enumerate() {
-                *tc = dot(self.y.col_as_slice(c), r);
+                *tc = dot(self.y_on.col_as_slice(c), r);
             }
         }
-        let perm = faer::perm::PermRef::new_checked(&self.cperm, &self.cperm_inv, nc);
+        let perm = faer::perm::PermRef::new_checked(&self.cperm[..nc], &self.cperm_inv[..nc], nc);
+        let cap = self.cap.as_ref().submatrix(0, 0, nc, nc);
         faer::linalg::lu::partial_pivoting::solve::solve_in_place(
-            self.cap.as_ref(),
-            self.cap.as_ref(),
+            cap,
+            cap,
             perm,
-            self.csol.as_mut(),
+            self.csol.as_mut().subrows_mut(0, nc),
             Par::Seq,
             stack,
         );
-        let u = self.csol.col_as_slice(0);
+        let u = &self.csol.col_as_slice(0)[..nc];
         for (c, &uc) in u.iter().enumerate() {
             if uc != 0.0 {
                 for (rm, wm) in r.iter_mut().zip(self.w1.col_as_slice(c)) {
