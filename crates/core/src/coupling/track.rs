@@ -35,6 +35,12 @@ impl SectionPoint {
         self.normal_z * self.lever_y_m - self.normal_y * self.lever_z_m
     }
 
+    /// The weights (n_y, n_z, arm) of u_y, u_z and θ_x in ψ.
+    #[inline]
+    pub fn weights(&self) -> [f64; 3] {
+        [self.normal_y, self.normal_z, self.torsion_arm()]
+    }
+
     /// A vertical reading at the shear centre (beam deflection).
     pub const VERTICAL: SectionPoint = SectionPoint {
         lever_y_m: 0.0,
@@ -383,6 +389,18 @@ impl TrackModes {
         psi: &mut [f64],
         dpsi: &mut [f64],
     ) -> bool {
+        self.contact_weighted(beam, x, point.weights(), psi, dpsi)
+    }
+
+    /// [`TrackModes::contact`] for ψ = w₀ u_y + w₁ u_z + w₂ θ_x.
+    fn contact_weighted(
+        &self,
+        beam: usize,
+        x: f64,
+        [ny, nz, arm]: [f64; 3],
+        psi: &mut [f64],
+        dpsi: &mut [f64],
+    ) -> bool {
         let Some(loc) = self.locate(beam, x) else {
             psi.fill(0.0);
             dpsi.fill(0.0);
@@ -394,7 +412,6 @@ impl TrackModes {
         let stride = NODE_COMPONENTS * nm;
         let a = &t.values[loc.element * stride..(loc.element + 1) * stride];
         let b = &t.values[(loc.element + 1) * stride..(loc.element + 2) * stride];
-        let (ny, nz, arm) = (point.normal_y, point.normal_z, point.torsion_arm());
         // Combined weights per tabulated component: u_y carries θ_z slopes,
         // u_z carries −θ_y slopes.
         let (h, dh, l, dl) = (w.h, w.dh, w.l, w.dl);
@@ -421,13 +438,82 @@ impl TrackModes {
         true
     }
 
+    /// ψ alone of [`TrackModes::contact`] (same arithmetic, so the same
+    /// values), for the patch ends where ∂ψ/∂x is not needed.
+    fn point_value(&self, beam: usize, x: f64, [ny, nz, arm]: [f64; 3], psi: &mut [f64]) {
+        let nm = self.n_modes;
+        let psi = &mut psi[..nm];
+        psi.fill(0.0);
+        let Some(loc) = self.locate(beam, x) else {
+            return;
+        };
+        let t = &self.beams[beam][loc.span];
+        let w = ElementWeights::at(loc.s_m, loc.len_m);
+        let stride = NODE_COMPONENTS * nm;
+        let a = &t.values[loc.element * stride..(loc.element + 1) * stride];
+        let b = &t.values[(loc.element + 1) * stride..(loc.element + 2) * stride];
+        let (h, dh, l, dl) = (w.h, w.dh, w.l, w.dl);
+        let ca = [ny * h[0], ny * h[1], nz * h[0], -nz * h[1], arm * l[0]];
+        let cb = [ny * h[2], ny * h[3], nz * h[2], -nz * h[3], arm * l[1]];
+        let da = [ny * dh[0], ny * dh[1], nz * dh[0], -nz * dh[1], arm * dl[0]];
+        let db = [ny * dh[2], ny * dh[3], nz * dh[2], -nz * dh[3], arm * dl[1]];
+        for comp in 0..NODE_COMPONENTS {
+            let (wa, wb) = (ca[comp], cb[comp]);
+            // The same components as `contact` skips, so that ψ sums the
+            // same terms (down to the sign of a zero).
+            if wa == 0.0 && wb == 0.0 && da[comp] == 0.0 && db[comp] == 0.0 {
+                continue;
+            }
+            let va = &a[comp * nm..(comp + 1) * nm];
+            let vb = &b[comp * nm..(comp + 1) * nm];
+            for ((p, &x), &y) in psi.iter_mut().zip(va).zip(vb) {
+                *p += wa * x + wb * y;
+            }
+        }
+    }
+
+    /// ∫ψ dx over one element from the point `from` to the local
+    /// coordinate `to_s_m` (same element), per mode, into `out`.
+    fn element_integral(
+        &self,
+        beam: usize,
+        from: Location,
+        to_s_m: f64,
+        [ny, nz, arm]: [f64; 3],
+        out: &mut [f64],
+    ) {
+        let nm = self.n_modes;
+        let out = &mut out[..nm];
+        out.fill(0.0);
+        let t = &self.beams[beam][from.span];
+        let (h0, l0) = integrated_weights(from.s_m, from.len_m);
+        let (h1, l1) = integrated_weights(to_s_m, from.len_m);
+        let h: [f64; 4] = std::array::from_fn(|i| h1[i] - h0[i]);
+        let l = [l1[0] - l0[0], l1[1] - l0[1]];
+        let stride = NODE_COMPONENTS * nm;
+        let a = &t.values[from.element * stride..(from.element + 1) * stride];
+        let b = &t.values[(from.element + 1) * stride..(from.element + 2) * stride];
+        let ca = [ny * h[0], ny * h[1], nz * h[0], -nz * h[1], arm * l[0]];
+        let cb = [ny * h[2], ny * h[3], nz * h[2], -nz * h[3], arm * l[1]];
+        for comp in 0..NODE_COMPONENTS {
+            let (wa, wb) = (ca[comp], cb[comp]);
+            if wa == 0.0 && wb == 0.0 {
+                continue;
+            }
+            let va = &a[comp * nm..(comp + 1) * nm];
+            let vb = &b[comp * nm..(comp + 1) * nm];
+            for ((o, p), q) in out.iter_mut().zip(va).zip(vb) {
+                *o += wa * p + wb * q;
+            }
+        }
+    }
+
     /// ∫ψ dx from the start of the beam line to `x` (spans before `x`
     /// entirely, the span holding `x` up to it; off the bridge ψ = 0), per
     /// mode, added into `out`.
-    fn integral_to(&self, beam: usize, x: f64, point: &SectionPoint, out: &mut [f64]) {
+    fn integral_to(&self, beam: usize, x: f64, w3: [f64; 3], out: &mut [f64]) {
         let nm = self.n_modes;
-        let (ny, nz, arm) = (point.normal_y, point.normal_z, point.torsion_arm());
-        let w3 = [ny, nz, arm];
+        let [ny, nz, arm] = w3;
         for (si, t) in self.beams[beam].iter().enumerate() {
             let n = t.x_m.len();
             let (x0, x1) = (t.x_m[0], t.x_m[n - 1]);
@@ -510,8 +596,59 @@ impl TrackModes {
         dpsi: &mut [f64],
         work: &mut [f64],
     ) -> bool {
+        self.patch_weighted(beam, x, half_m, point.weights(), psi, dpsi, work)
+    }
+
+    /// The patch averages of the three section components u_y, u_z, θ_x
+    /// at `x` (those with `need`; the others are left as they are): `parts`
+    /// holds 6 n_modes values, ψ̄ of the three then their slopes ∂ψ̄/∂x.
+    /// A tyre's ψ̄ is n_y ū_y + n_z ū_z + arm θ̄_x (module docs), so tyres
+    /// sharing a cross-section (the two sides of an axle) share these.
+    /// Returns whether any part of the patch is on the bridge.
+    pub fn patch_components(
+        &self,
+        beam: usize,
+        x: f64,
+        half_m: f64,
+        need: [bool; 3],
+        parts: &mut [f64],
+        work: &mut [f64],
+    ) -> bool {
+        let nm = self.n_modes;
+        let (vals, slopes) = parts[..6 * nm].split_at_mut(3 * nm);
+        let mut on = false;
+        for (c, &needed) in need.iter().enumerate() {
+            if needed {
+                let mut w = [0.0; 3];
+                w[c] = 1.0;
+                on |= self.patch_weighted(
+                    beam,
+                    x,
+                    half_m,
+                    w,
+                    &mut vals[c * nm..(c + 1) * nm],
+                    &mut slopes[c * nm..(c + 1) * nm],
+                    work,
+                );
+            }
+        }
+        on
+    }
+
+    /// [`TrackModes::contact_patch`] for ψ = w₀ u_y + w₁ u_z + w₂ θ_x.
+    #[allow(clippy::too_many_arguments)]
+    fn patch_weighted(
+        &self,
+        beam: usize,
+        x: f64,
+        half_m: f64,
+        point: [f64; 3],
+        psi: &mut [f64],
+        dpsi: &mut [f64],
+        work: &mut [f64],
+    ) -> bool {
         if half_m <= 0.0 {
-            return self.contact(beam, x, point, psi, dpsi);
+            return self.contact_weighted(beam, x, point, psi, dpsi);
         }
         let nm = self.n_modes;
         let (lo, hi) = (x - half_m, x + half_m);
@@ -529,18 +666,31 @@ impl TrackModes {
             return false;
         }
         let inv = 1.0 / (2.0 * half_m);
-        // ψ̄ from the integrals at both ends.
-        psi.fill(0.0);
-        self.integral_to(beam, hi, point, psi);
-        let (wa, wb) = work[..2 * nm].split_at_mut(nm);
-        wa.fill(0.0);
-        self.integral_to(beam, lo, point, wa);
-        for (p, a) in psi.iter_mut().zip(wa.iter()) {
-            *p = (*p - a) * inv;
+        let wa = &mut work[..nm];
+        match (self.locate(beam, lo), self.locate(beam, hi)) {
+            (Some(a), Some(b)) if a.span == b.span && a.element == b.element => {
+                // The whole patch on one element: Ψ(hi) − Ψ(lo) is the
+                // integral over the element alone (the integrals up to the
+                // element's start cancel), one pass over its end values.
+                self.element_integral(beam, a, b.s_m, point, psi);
+                for p in psi.iter_mut() {
+                    *p *= inv;
+                }
+            }
+            _ => {
+                // ψ̄ from the integrals at both ends.
+                psi.fill(0.0);
+                self.integral_to(beam, hi, point, psi);
+                wa.fill(0.0);
+                self.integral_to(beam, lo, point, wa);
+                for (p, a) in psi.iter_mut().zip(wa.iter()) {
+                    *p = (*p - a) * inv;
+                }
+            }
         }
         // ∂ψ̄/∂x from the point values at both ends.
-        self.contact(beam, hi, point, dpsi, wb);
-        self.contact(beam, lo, point, wa, wb);
+        self.point_value(beam, hi, point, dpsi);
+        self.point_value(beam, lo, point, wa);
         for (d, a) in dpsi.iter_mut().zip(wa.iter()) {
             *d = (*d - a) * inv;
         }

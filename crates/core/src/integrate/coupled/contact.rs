@@ -46,8 +46,24 @@ pub(super) struct Contacts {
     pub(super) fpsi: Mat<f64>,
     fdpsi: Mat<f64>,
     patch_work: Vec<f64>,
+    /// Tyres sharing a beam cross-section (same beam and offset, e.g. the
+    /// two sides of an axle): they share the section components of ψ.
+    sections: Vec<SharedSection>,
+    /// Whether each tyre belongs to one of `sections`.
+    in_section: Vec<bool>,
+    /// ū_y, ū_z, θ̄_x and their slopes of one shared section (6 n_modes).
+    parts: Vec<f64>,
     /// Unilateral tyres: which are in contact (internal order).
     pub(super) active: Vec<bool>,
+}
+
+/// Two or more tyres at one beam cross-section.
+struct SharedSection {
+    beam: usize,
+    offset_m: f64,
+    /// Which of u_y, u_z, θ_x any of them reads.
+    need: [bool; 3],
+    tyres: Vec<usize>,
 }
 
 /// Most active-set passes in one step; a contact still switching after
@@ -89,6 +105,35 @@ impl Contacts {
         }
         let nc = tyres.len();
         let nf = sys.forces.len();
+        let mut sections: Vec<SharedSection> = Vec::new();
+        for (i, t) in tyres.iter().enumerate() {
+            let w = t.point.weights();
+            let need = w.map(|v| v != 0.0);
+            match sections
+                .iter_mut()
+                .find(|g| g.beam == t.beam && g.offset_m == t.offset_m)
+            {
+                Some(g) => {
+                    g.tyres.push(i);
+                    for (n, m) in g.need.iter_mut().zip(need) {
+                        *n |= m;
+                    }
+                }
+                None => sections.push(SharedSection {
+                    beam: t.beam,
+                    offset_m: t.offset_m,
+                    need,
+                    tyres: vec![i],
+                }),
+            }
+        }
+        sections.retain(|g| g.tyres.len() > 1);
+        let mut in_section = vec![false; nc];
+        for g in &sections {
+            for &i in &g.tyres {
+                in_section[i] = true;
+            }
+        }
         Contacts {
             nm,
             tyres,
@@ -103,6 +148,13 @@ impl Contacts {
             fpsi: Mat::zeros(nm, nf),
             fdpsi: Mat::zeros(nm, nf),
             patch_work: vec![0.0; 2 * nm],
+            parts: if sections.is_empty() {
+                Vec::new()
+            } else {
+                vec![0.0; 6 * nm]
+            },
+            sections,
+            in_section,
             active: vec![true; nc],
         }
     }
@@ -125,18 +177,56 @@ impl Contacts {
         let nm = self.nm;
         let s = sys.position_m[n];
         let v = sys.speed_mps[n];
-        for (i, t) in self.tyres.iter().enumerate() {
-            let xc = s + t.offset_m;
+        // Tyres at a shared section: ψ = n_y ū_y + n_z ū_z + arm θ̄_x from
+        // the section's components, evaluated once.
+        for g in &self.sections {
             let on = nm > 0
-                && sys.shapes.contact_patch(
-                    t.beam,
-                    xc,
+                && sys.shapes.patch_components(
+                    g.beam,
+                    s + g.offset_m,
                     sys.patch_half_m,
-                    &t.point,
-                    self.psi.col_as_slice_mut(i),
-                    self.dpsi.col_as_slice_mut(i),
+                    g.need,
+                    &mut self.parts,
                     &mut self.patch_work,
                 );
+            for &i in &g.tyres {
+                self.on[i] = on;
+                let w = self.tyres[i].point.weights();
+                for (col, base) in [
+                    (self.psi.col_as_slice_mut(i), 0),
+                    (self.dpsi.col_as_slice_mut(i), 3),
+                ] {
+                    col.fill(0.0);
+                    if !on {
+                        continue;
+                    }
+                    for (c, &wc) in w.iter().enumerate() {
+                        if wc != 0.0 {
+                            let part = &self.parts[(base + c) * nm..(base + c + 1) * nm];
+                            for (p, &u) in col.iter_mut().zip(part) {
+                                *p += wc * u;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        for (i, t) in self.tyres.iter().enumerate() {
+            let xc = s + t.offset_m;
+            let on = if self.in_section[i] {
+                self.on[i]
+            } else {
+                nm > 0
+                    && sys.shapes.contact_patch(
+                        t.beam,
+                        xc,
+                        sys.patch_half_m,
+                        &t.point,
+                        self.psi.col_as_slice_mut(i),
+                        self.dpsi.col_as_slice_mut(i),
+                        &mut self.patch_work,
+                    )
+            };
             self.on[i] = on;
             self.on_user[t.user] = on;
             if !sys.convective {
