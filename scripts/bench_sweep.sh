@@ -13,6 +13,10 @@
 #   per case) on the Chongqing case, which measures the sweep machinery's
 #   own scaling.
 #   FAKE_WORK (default 150) sets N; JOBS_MAX (default 2) the second --jobs.
+#   3. Monte Carlo: MC_CASES (default 1000) irregularity seeds of the
+#      quickstart case's base (cases/chongqing-pc-22m.toml, 60 km/h) with the
+#      real solver, --jobs JOBS_MAX, --mcap summary (target: under 5 minutes
+#      on this 2-core machine; docs/performance.md). MC_CASES=0 skips it.
 # Needs a release build with the fake runner (made here: --features
 # fake-runner) and GNU time (/usr/bin/time).
 set -euo pipefail
@@ -92,3 +96,16 @@ read -r _ _ _ r1000 < <(measure r1000 "$WORK/mlarge.toml" --jobs "$JOBS_MAX" --m
 echo "10 cases: peak RSS $r10 kB"
 echo "1000 cases: peak RSS $r1000 kB"
 awk -v a="$r10" -v b="$r1000" 'BEGIN { printf "ratio 1000 / 10 cases: %.3f (target <= 1.20)\n", b / a }'
+
+MC_CASES="${MC_CASES:-1000}"
+if [[ "$MC_CASES" -gt 0 ]]; then
+    echo "== Monte Carlo (real solver, $MC_CASES seeds of the quickstart base case, --jobs $JOBS_MAX, --mcap summary)"
+    cat >"$WORK/mc.toml" <<EOF
+base_case = "$ROOT/cases/chongqing-pc-22m.toml"
+[axes]
+irregularity.seed = { start = 1, count = $MC_CASES }
+EOF
+    read -r mw mu ms mm < <(measure mc "$WORK/mc.toml" --jobs "$JOBS_MAX" --mcap summary)
+    echo "$MC_CASES cases: wall $mw s (cpu $mu + $ms s), peak RSS $mm kB"
+    awk -v w="$mw" -v n="$MC_CASES" 'BEGIN { printf "%.3f s per case; 1000 cases: %.0f s (target < 300 s)\n", w / n, w / n * 1000 }'
+fi

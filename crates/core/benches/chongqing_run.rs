@@ -1,7 +1,7 @@
 //! The shipped Chongqing case (cases/chongqing-pc-22m.toml) at 80 km/h with
 //! 30 modes: time per coupled step for 1, 2, 4 and 8 cars (15 DOF and 20
-//! tyre contacts each), and the time of a whole 4-car case (prepare, run,
-//! static reference, summary).
+//! tyre contacts each), the time of a whole 4-car case (prepare, run,
+//! static reference, summary) and of both shipped cases as they are.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use monorail_vbi_core::app::job::run_case;
@@ -99,6 +99,20 @@ fn bench(c: &mut Criterion) {
     g.bench_function("4_cars_30_modes_80kmh", |b| {
         b.iter(|| black_box(run_case(&c4, None).unwrap().summary.n_steps))
     });
+    g.finish();
+    // The shipped cases as they are (120 modes), whole runs without the
+    // MCAP log: `monorail-vbi run` costs these plus writing the log.
+    let mut g = c.benchmark_group("shipped_case");
+    g.sample_size(10);
+    for name in ["chongqing-pc-22m", "wuhu-composite-28.71m"] {
+        let case = Case::from_file(
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../cases/{name}.toml")),
+        )
+        .unwrap();
+        g.bench_function(name, |b| {
+            b.iter(|| black_box(run_case(&case, None).unwrap().summary.n_steps))
+        });
+    }
     g.finish();
 }
 

@@ -1,6 +1,8 @@
-//! Cost of one coupled time step against the number of cars (synthetic
-//! system: 30 tabulated modes on a 66 m track, 15-DOF cars with 16 tyre
-//! contacts each, all on the bridge).
+//! Cost of one coupled time step against the number of cars and modes
+//! (synthetic system: 30 or 120 tabulated modes on a 200 m track, 15-DOF
+//! cars with 16 tyre contacts each, all on the bridge), with the floating-
+//! point operations of a step estimated from the kernels' operation counts
+//! (see `flops_per_step`) and the rate they run at.
 
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use monorail_vbi_core::coupling::{SectionPoint, Smooth, SpanTable, TrackModes};
@@ -113,42 +115,79 @@ fn system(shapes: &TrackModes, n_cars: usize, n_steps: usize) -> CoupledSystem<'
     }
 }
 
+/// Mode counts and car counts benchmarked.
+const MODES: [usize; 2] = [30, 120];
+const CARS: [usize; 4] = [1, 2, 4, 8];
+
+/// Floating-point operations of one step of `system` (one active-set
+/// pass, every contact on the bridge), counted from the kernels: contact
+/// geometry (patch integrals and end values of three section components
+/// per tyre, ~40 n_m), compressions and forces (~12 n_m per tyre), the
+/// per-car product Y_k = B_k(I − E_k)ᵀ (2 n_m n_c,k²) and the cheaper
+/// elimination: Woodbury (2 n_c² n_m + ⅔ n_c³ + 6 n_c n_m) or Schur
+/// (2 n_m² n_c + ⅔ n_m³ + 2 n_m²). Car blocks (15 DOF) add ~4·15² per car.
+fn flops_per_step(nm: usize, n_cars: usize) -> f64 {
+    let (m, per_car) = (nm as f64, 16.0);
+    let nc = per_car * n_cars as f64;
+    let geometry = nc * 52.0 * m;
+    let y = n_cars as f64 * 2.0 * m * per_car * per_car;
+    let woodbury = 2.0 * nc * nc * m + 2.0 / 3.0 * nc.powi(3) + 6.0 * nc * m;
+    let schur = 2.0 * m * m * nc + 2.0 / 3.0 * m.powi(3) + 2.0 * m * m;
+    let cars = n_cars as f64 * 4.0 * 225.0;
+    geometry + y + woodbury.min(schur) + cars
+}
+
 fn bench(c: &mut Criterion) {
-    let shapes = modes(30, 200.0);
-    // 8 cars are 120 m long: the 200 m track holds them while oscillating.
-    let mut group = c.benchmark_group("coupled_step_30_modes");
-    for &n_cars in &[1usize, 2, 4, 8] {
-        group.bench_with_input(BenchmarkId::from_parameter(n_cars), &n_cars, |b, &n| {
-            let mut st = CoupledStepper::new(system(&shapes, n, 100_000)).unwrap();
-            b.iter(|| {
-                st.step().unwrap();
-                black_box(st.view().q[0]);
+    for nm in MODES {
+        let shapes = modes(nm, 200.0);
+        // 8 cars are 120 m long: the 200 m track holds them while oscillating.
+        let mut group = c.benchmark_group(format!("coupled_step_{nm}_modes"));
+        for n_cars in CARS {
+            group.throughput(criterion::Throughput::Elements(
+                flops_per_step(nm, n_cars) as u64
+            ));
+            group.bench_with_input(BenchmarkId::from_parameter(n_cars), &n_cars, |b, &n| {
+                let mut st = CoupledStepper::new(system(&shapes, n, 100_000)).unwrap();
+                b.iter(|| {
+                    st.step().unwrap();
+                    black_box(st.view().q[0]);
+                });
             });
-        });
+        }
+        group.finish();
     }
-    group.finish();
 }
 
 criterion_group!(benches, bench);
 
 /// `COUPLED_STEP_COUNT=N cargo bench --bench coupled_step` runs exactly N
-/// steps per car count instead of the criterion statistics (for instruction
-/// counts under `valgrind --tool=callgrind`, which are repeatable on a
-/// loaded machine).
+/// steps per mode and car count instead of the criterion statistics (for
+/// instruction counts under `valgrind --tool=callgrind`, which are
+/// repeatable on a loaded machine) and prints the time per step, the
+/// estimated flops per step and the rate. (Criterion's "elements/s" is the
+/// same rate in flop/s.)
 fn main() {
     if let Some(n) = std::env::var("COUPLED_STEP_COUNT")
         .ok()
         .and_then(|v| v.parse::<usize>().ok())
     {
-        let shapes = modes(30, 200.0);
-        for &n_cars in &[1usize, 2, 4, 8] {
-            let mut st = CoupledStepper::new(system(&shapes, n_cars, n)).unwrap();
-            let t0 = std::time::Instant::now();
-            for _ in 0..n {
-                st.step().unwrap();
+        for nm in MODES {
+            let shapes = modes(nm, 200.0);
+            for n_cars in CARS {
+                let mut st = CoupledStepper::new(system(&shapes, n_cars, n)).unwrap();
+                let t0 = std::time::Instant::now();
+                for _ in 0..n {
+                    st.step().unwrap();
+                }
+                let dt = t0.elapsed().as_secs_f64() / n as f64;
+                let flops = flops_per_step(nm, n_cars);
+                println!(
+                    "modes {nm:3} cars {n_cars}: {:8.2} µs per step, {:9.0} flop per step, {:5.2} GFLOP/s",
+                    dt * 1e6,
+                    flops,
+                    flops / dt * 1e-9
+                );
             }
-            let dt = t0.elapsed().as_secs_f64() / n as f64;
-            println!("cars {n_cars}: {:.2} µs per step", dt * 1e6);
         }
         return;
     }
