@@ -149,6 +149,8 @@ pub struct CarWindowRule {
     pub x_start_m: Option<f64>,
     /// End of the judged bridge, m.
     pub x_end_m: Option<f64>,
+}
+
 /// What the indices judge: the judged spans, and the modelled approach
 /// spans beyond them (`[bridge.approach]`), which carry the train but are
 /// not judged.
