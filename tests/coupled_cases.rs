@@ -155,10 +155,14 @@ fn decoupled_run_is_the_moving_force_bridge_and_the_base_driven_car() {
     // by the beam's motion under the contact, w(vt, t) (RK4 on
     // M z'' = k (w − z) − M g from static equilibrium, Δt = 2e-5 s, with the
     // series evaluated at every stage). Tolerance 0.1 % on both peaks
-    // (measured: 7e-6 and 3e-6).
+    // (measured: 7e-6 and 3e-6). The reference peak is over the whole
+    // record, so the car's is too (`output.car_window`).
     let out = run(
         "benchmarks/yang-yau-sprung-mass.toml",
-        &[("solver.fidelity", "\"decoupled\"")],
+        &[
+            ("solver.fidelity", "\"decoupled\""),
+            ("output.car_window", "\"record\""),
+        ],
     );
     let beam = benchmark_beam();
     let (m, k, v, g) = (5750.0, 1595e3, 100.0 / 3.6, 9.81);

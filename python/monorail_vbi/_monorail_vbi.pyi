@@ -67,17 +67,23 @@ class Case:
 
         Values are Python bool, int, float, str, lists and dicts (numpy
         scalars and arrays too). Overrides apply to the case as written, so
-        overriding ``train.vehicle_file`` re-reads the vehicle. Raises
-        :class:`CaseError` naming the key (unknown key with a suggestion,
-        wrong type, value out of range)."""
+        overriding ``train.vehicle_file`` re-reads the vehicle. Tyres and
+        suspension elements are addressed by name or group:
+        ``vehicle.tyres.guide_front.preload_n``,
+        ``vehicle.tyres.running.stiffness_n_per_m`` (every running tyre),
+        ``vehicle.connections.air_spring.stiffness_n_per_m.y``; a name holds
+        over a group. Raises :class:`CaseError` naming the key (unknown key
+        or vehicle part with a suggestion, wrong type, value out of range)."""
         ...
     def to_toml(self) -> str:
         """The resolved case as self-contained TOML text
         (``Case.from_toml_str(case.to_toml())`` is the same case)."""
         ...
     def get(self, path: str) -> Any:
-        """The value at a dotted key path of the resolved case (``None`` when
-        the case does not set it; defaults are not filled in)."""
+        """The value at a dotted key path of the resolved case, a vehicle
+        part by its name (``vehicle.tyres.guide_front.preload_n``); ``None``
+        when the case does not set it or a group selects several entries
+        (defaults are not filled in)."""
         ...
     @property
     def input_hash(self) -> str:

@@ -128,18 +128,31 @@ fn a_window_of_a_record_has_no_filter_start_transient() {
     // restarts the 0.4 Hz high-pass from rest (time constant 0.56 s), an
     // error of more than 1 % at 1 Hz over 2 s, which this avoids.
     let fs = 500.0;
-    for (w, f) in [(Weighting::Wk, 1.0), (Weighting::Wd, 1.0), (Weighting::Wk, 4.0)] {
+    for (w, f) in [
+        (Weighting::Wk, 1.0),
+        (Weighting::Wd, 1.0),
+        (Weighting::Wk, 4.0),
+    ] {
         let a = 0.8;
         let x = sine(a, f, fs, 20.0);
         let window = (10.0 * fs) as usize..(12.0 * fs) as usize;
         let steady = a / SQRT_2 * w.factor(f);
         let r = iso2631_window(&x, window.clone(), fs, w).unwrap();
-        assert_rel(&format!("windowed a_w {} {f} Hz", w.name()), r.a_w_mps2, steady, 1e-4);
+        assert_rel(
+            &format!("windowed a_w {} {f} Hz", w.name()),
+            r.a_w_mps2,
+            steady,
+            1e-4,
+        );
         assert!((r.duration_s - 2.0).abs() < 1e-12);
         let restarted = iso2631(&x[window], fs, w).unwrap().a_w_mps2;
         let e = (restarted - steady).abs() / steady;
         if f == 1.0 {
-            assert!(e > 0.01, "{} {f} Hz: a restarted filter errs by {e}", w.name());
+            assert!(
+                e > 0.01,
+                "{} {f} Hz: a restarted filter errs by {e}",
+                w.name()
+            );
         }
     }
 }

@@ -103,8 +103,32 @@ def test_overrides_set_values_by_key_path(short_case):
         ({"bridge.spans_m[3]": 20.0}, "bridge.spans_m[3]", ["out of range"]),
         ({"train.speed_kmh": 2**70}, "train.speed_kmh", ["64 bits"]),
         ({"solver.fidelity": "magic"}, "solver.fidelity", ["magic"]),
+        (
+            {"vehicle.tyres.gude.stiffness_n_per_m": 2e6},
+            "vehicle.tyres.gude",
+            ["did you mean `guide`?", "guide_front, guide_rear", "groups: running, guide, stabilizing, all"],
+        ),
+        (
+            {"vehicle.connections.air_spring_frnt.stiffness_n_per_m.y": 1.5e5},
+            "vehicle.connections.air_spring_frnt",
+            ["did you mean `air_spring_front`?"],
+        ),
+        ({"vehicle.bodies.bdy.mass_kg": 1.0}, "vehicle.bodies.bdy", ["did you mean `body`?"]),
+        ({"output.car_window": "bridges"}, "output.car_window", ['did you mean "bridge"?']),
     ],
-    ids=["unknown-key", "out-of-range", "wrong-type", "none", "bad-index", "big-int", "bad-variant"],
+    ids=[
+        "unknown-key",
+        "out-of-range",
+        "wrong-type",
+        "none",
+        "bad-index",
+        "big-int",
+        "bad-variant",
+        "bad-tyre-name",
+        "bad-connection-name",
+        "bad-body-name",
+        "bad-car-window",
+    ],
 )
 def test_bad_override_raises_case_error_naming_the_key(short_case, overrides, path, words):
     with pytest.raises(mv.CaseError) as e:
@@ -117,6 +141,31 @@ def test_bad_override_raises_case_error_naming_the_key(short_case, overrides, pa
     for w in words:
         assert w in str(err), str(err)
     assert err.detail in str(err)
+
+
+def test_overrides_reach_tyres_and_suspension_by_name_and_group(short_case):
+    # Issue 11 item 5, through the Python shell: a group sets every entry of
+    # its kind, a name holds over its group whatever the order given, and
+    # `get` reads a part by name. Reference: the vehicle file's values
+    # (cases/vehicles/seed003_single_axle_13dof.toml) for what is not set.
+    c = short_case.with_overrides(
+        {
+            "vehicle.tyres.guide_rear.preload_n": 7000.0,
+            "vehicle.tyres.guide.preload_n": 10000.0,
+            "vehicle.connections.air_spring.stiffness_n_per_m.y": 1.5e5,
+        }
+    )
+    assert c.get("vehicle.tyres.guide_front.preload_n") == 10000.0
+    assert c.get("vehicle.tyres.guide_rear.preload_n") == 7000.0
+    assert c.get("vehicle.tyres.stabilizing_front.preload_n") == short_case.get(
+        "vehicle.tyres.stabilizing_front.preload_n"
+    )
+    for name in ("air_spring_front", "air_spring_rear"):
+        assert c.get(f"vehicle.connections.{name}.stiffness_n_per_m.y") == 1.5e5
+    assert c.get("vehicle.tyres.guide.preload_n") is None  # a group of two entries
+    assert c.input_hash != short_case.input_hash
+    # The runs differ: the guide tyres' preload is part of the car.
+    assert mv.run(c).summary_json != mv.run(short_case).summary_json
 
 
 def test_case_error_pickles_with_its_attributes(short_case):

@@ -298,3 +298,54 @@ fn unilateral_tyres_lift_off_instead_of_pulling() {
         text(&o.stderr)
     );
 }
+
+#[test]
+fn set_reaches_tyres_and_suspension_by_name_and_group() {
+    // Issue 11 item 5: `--set vehicle.tyres.<name or group>.<key>`. Doubling
+    // the running tyres' stiffness (the group) raises ΔP/P (their roll
+    // stiffness carries the cross-level); a misspelt name exits 2 naming
+    // the file, the key and the allowed names, and writes nothing.
+    let d = tempfile::tempdir().unwrap();
+    let case = short_case(d.path());
+    let case = case.to_str().unwrap();
+    let dpp = |sets: &[&str]| -> f64 {
+        let mut args = vec![case, "--json"];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        let o = run(d.path(), &args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        s["cars"][0]["wheel_load_reduction_max"].as_f64().unwrap()
+    };
+    let base = dpp(&[]);
+    let stiff = dpp(&["vehicle.tyres.running.stiffness_n_per_m=2.36e6"]);
+    assert!(stiff > 1.3 * base, "ΔP/P {base} -> {stiff}");
+    // By name, both entries: the same car as the group.
+    let named = dpp(&[
+        "vehicle.tyres.running_front.stiffness_n_per_m=2.36e6",
+        "vehicle.tyres.running_rear.stiffness_n_per_m=2.36e6",
+    ]);
+    assert_eq!(named, stiff);
+    let o = run(
+        d.path(),
+        &[
+            case,
+            "--out",
+            "o",
+            "--set",
+            "vehicle.connections.air_sprng.stiffness_n_per_m.y=1.5e5",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let e = text(&o.stderr);
+    for w in [
+        "short.toml",
+        "vehicle.connections.air_sprng",
+        "did you mean `air_spring`?",
+        "air_spring_front, air_spring_rear",
+    ] {
+        assert!(e.contains(w), "{w}: {e}");
+    }
+    assert!(files(&d.path().join("o")).is_empty());
+}

@@ -78,10 +78,26 @@ pub(crate) fn resolve_includes(
                 ),
                 other => other,
             })?;
-        if let Some(toml::Value::Table(inline)) = tree.remove("vehicle") {
+        if let Some(toml::Value::Table(mut inline)) = tree.remove("vehicle") {
+            // `[vehicle.tyres.<name or group>]` patch the file's entries.
+            super::vehicle::select::apply_patches(&mut vehicle, &mut inline, label)?;
             deep_merge(&mut vehicle, inline);
         }
         tree.insert("vehicle".into(), toml::Value::Table(vehicle));
+    } else if let Some(toml::Value::Table(inline)) = tree.get("vehicle") {
+        // Patches by name need entries to patch.
+        for key in ["tyres", "connections"] {
+            if let Some(toml::Value::Table(patches)) = inline.get(key) {
+                let selector = patches.keys().next().cloned().unwrap_or_default();
+                return Err(CaseError::Type {
+                    file: label.to_string(),
+                    path: format!("vehicle.{key}.{selector}"),
+                    message: format!(
+                        "selects [[{key}]] entries by name or group, but the case includes no vehicle file (train.vehicle_file) and its [vehicle] lists no [[vehicle.{key}]]"
+                    ),
+                });
+            }
+        }
     }
     // Data files (measured profiles) are kept as absolute paths.
     if let Some(irr) = tree

@@ -176,7 +176,9 @@ impl Case {
     }
 
     /// A copy with `overrides` (dotted key path, value) applied, re-validated.
-    /// Errors name the overridden key.
+    /// Errors name the overridden key. Vehicle parts are addressed by name or
+    /// group (`vehicle.tyres.guide.preload_n`); names are applied after
+    /// groups, so a name holds where both set a key ([`overrides::set_paths`]).
     pub fn with_overrides<'a>(
         &self,
         overrides: impl IntoIterator<Item = (&'a str, toml::Value)>,
@@ -184,11 +186,7 @@ impl Case {
         // Overrides apply to the tree as written, so that overriding an
         // include (`train.vehicle_file`) re-resolves it.
         let mut tree = self.raw.clone();
-        let mut applied = Vec::new();
-        for (path, value) in overrides {
-            overrides::set_path(&mut tree, path, value, &self.label)?;
-            applied.push(path.to_string());
-        }
+        let applied = overrides::set_paths(&mut tree, overrides, &self.label)?;
         let label = if applied.is_empty() {
             self.label.clone()
         } else {
@@ -208,9 +206,7 @@ impl Case {
         overrides: impl IntoIterator<Item = (&'a str, toml::Value)>,
     ) -> Result<String, CaseError> {
         let mut tree = self.raw.clone();
-        for (path, value) in overrides {
-            overrides::set_path(&mut tree, path, value, &self.label)?;
-        }
+        overrides::set_paths(&mut tree, overrides, &self.label)?;
         let tree = load::resolve_includes(tree, &self.label, &self.base_dir)?;
         Ok(load::hash_table(&tree))
     }

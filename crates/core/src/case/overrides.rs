@@ -2,6 +2,7 @@
 //! in a case tree: shared by `run --set`, sweep axes and Python overrides.
 
 use super::CaseError;
+use super::vehicle::select::{Collection, needs_a_key, select, specificity, unknown_body};
 
 /// One segment of a dotted key path.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -71,6 +72,14 @@ pub fn parse_value(text: &str) -> toml::Value {
 /// Sets `value` at `path` in `root`, creating intermediate tables. Whether
 /// the key exists in the format is checked afterwards, when the tree is
 /// deserialized.
+///
+/// Vehicle parts are addressed by name (see [`super::vehicle`]'s
+/// `select`): in an inline `[[vehicle.tyres]]` or `[[vehicle.connections]]`
+/// list a key after the list (`vehicle.tyres.guide_front.preload_n`) picks
+/// the entries of that name or group and sets the rest of the path in each;
+/// over an included vehicle file the path is kept as a patch table that
+/// the loader applies to the file's entries. A path into a body that an
+/// inline vehicle does not have is an error with a suggestion.
 pub fn set_path(
     root: &mut toml::Table,
     path: &str,
@@ -82,47 +91,111 @@ pub fn set_path(
         path: path.to_string(),
         message: m,
     })?;
-    let fail = |msg: String| CaseError::Type {
-        file: file.to_string(),
-        path: path.to_string(),
-        message: msg,
+    let Segment::Key(first) = &segs[0] else {
+        return Err(CaseError::Type {
+            file: file.to_string(),
+            path: path.to_string(),
+            message: "a key path starts with a key name".into(),
+        });
     };
-    let mut cur: &mut toml::Value = {
-        // The root is a table; wrap the first step by hand.
-        let Segment::Key(first) = &segs[0] else {
-            return Err(fail("a key path starts with a key name".into()));
-        };
-        if segs.len() == 1 {
-            root.insert(first.clone(), value);
-            return Ok(());
+    if segs.len() == 1 {
+        root.insert(first.clone(), value);
+        return Ok(());
+    }
+    let inline_vehicle = root
+        .get("train")
+        .and_then(toml::Value::as_table)
+        .is_none_or(|t| !t.contains_key("vehicle_file"));
+    let walk = Walk {
+        segs: &segs,
+        path,
+        file,
+        inline_vehicle,
+    };
+    let cur = root
+        .entry(first.clone())
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    walk.set(cur, 1, value)
+}
+
+/// One override being applied: its segments and what errors name.
+struct Walk<'a> {
+    segs: &'a [Segment],
+    path: &'a str,
+    file: &'a str,
+    /// Whether the case writes its vehicle inline (no `train.vehicle_file`).
+    inline_vehicle: bool,
+}
+
+impl Walk<'_> {
+    fn fail(&self, message: String) -> CaseError {
+        CaseError::Type {
+            file: self.file.to_string(),
+            path: self.path.to_string(),
+            message,
         }
-        root.entry(first.clone())
-            .or_insert_with(|| toml::Value::Table(toml::Table::new()))
-    };
-    for (i, seg) in segs.iter().enumerate().skip(1) {
-        let last = i + 1 == segs.len();
-        match seg {
+    }
+
+    /// The keys before segment `i`, if they are all keys.
+    fn keys_before(&self, i: usize) -> Vec<&str> {
+        self.segs[..i]
+            .iter()
+            .map_while(|s| match s {
+                Segment::Key(k) => Some(k.as_str()),
+                Segment::Index(_) => None,
+            })
+            .collect()
+    }
+
+    /// Sets `value` at segments `i..` below `cur`.
+    fn set(&self, cur: &mut toml::Value, i: usize, value: toml::Value) -> Result<(), CaseError> {
+        let last = i + 1 == self.segs.len();
+        match &self.segs[i] {
             Segment::Key(k) => {
+                let before = self.keys_before(i);
+                if let toml::Value::Array(entries) = cur
+                    && let ["vehicle", list] = before.as_slice()
+                    && let Some(c) = Collection::of_key(list)
+                {
+                    let picked = select(c, entries, k).map_err(|m| CaseError::Type {
+                        file: self.file.to_string(),
+                        path: format!("vehicle.{list}.{k}"),
+                        message: m,
+                    })?;
+                    if last {
+                        return Err(self.fail(needs_a_key(c, k)));
+                    }
+                    for e in picked {
+                        self.set(&mut entries[e], i + 1, value.clone())?;
+                    }
+                    return Ok(());
+                }
                 let kind = cur.type_str();
                 let Some(t) = cur.as_table_mut() else {
-                    return Err(fail(format!("cannot set `{k}` inside a {kind} value")));
+                    return Err(self.fail(format!("cannot set `{k}` inside a {kind} value")));
                 };
                 if last {
                     t.insert(k.clone(), value);
                     return Ok(());
                 }
-                cur = t
+                // A --set cannot create a body: it names one the vehicle has.
+                if self.inline_vehicle && before == ["vehicle", "bodies"] && !t.contains_key(k) {
+                    let known: Vec<&str> = t.keys().map(String::as_str).collect();
+                    return Err(unknown_body(self.file, k, &known));
+                }
+                let next = t
                     .entry(k.clone())
                     .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+                self.set(next, i + 1, value)
             }
             Segment::Index(idx) => {
                 let kind = cur.type_str();
                 let Some(a) = cur.as_array_mut() else {
-                    return Err(fail(format!("cannot index [{idx}] into a {kind} value")));
+                    return Err(self.fail(format!("cannot index [{idx}] into a {kind} value")));
                 };
                 let n = a.len();
                 let Some(slot) = a.get_mut(*idx) else {
-                    return Err(fail(format!(
+                    return Err(self.fail(format!(
                         "index [{idx}] is out of range: the array has {n} elements"
                     )));
                 };
@@ -130,24 +203,56 @@ pub fn set_path(
                     *slot = value;
                     return Ok(());
                 }
-                cur = slot;
+                self.set(slot, i + 1, value)
             }
         }
     }
-    Ok(())
 }
 
-/// Reads the value at `path`, if present.
+/// Applies `overrides` to `root` in order of specificity — whole values
+/// first, then vehicle groups (`vehicle.tyres.guide.…`), then vehicle
+/// names (`vehicle.tyres.guide_front.…`), each class in the order given —
+/// and returns the paths applied, in the order given.
+pub fn set_paths<'a>(
+    root: &mut toml::Table,
+    overrides: impl IntoIterator<Item = (&'a str, toml::Value)>,
+    file: &str,
+) -> Result<Vec<String>, CaseError> {
+    let mut all: Vec<(&str, toml::Value)> = overrides.into_iter().collect();
+    let given = all.iter().map(|(p, _)| p.to_string()).collect();
+    all.sort_by_key(|(p, _)| specificity(p));
+    for (path, value) in all {
+        set_path(root, path, value, file)?;
+    }
+    Ok(given)
+}
+
+/// Reads the value at `path`, if present. A vehicle part may be named
+/// (`vehicle.tyres.guide_front.preload_n`); a selector that picks more than
+/// one entry (a group of several) reads nothing.
 pub fn get_path<'a>(root: &'a toml::Table, path: &str) -> Option<&'a toml::Value> {
     let segs = parse_path(path).ok()?;
     let Segment::Key(first) = &segs[0] else {
         return None;
     };
     let mut cur = root.get(first)?;
-    for seg in &segs[1..] {
-        cur = match seg {
-            Segment::Key(k) => cur.as_table()?.get(k)?,
-            Segment::Index(i) => cur.as_array()?.get(*i)?,
+    for (i, seg) in segs.iter().enumerate().skip(1) {
+        cur = match (seg, cur) {
+            (Segment::Key(k), toml::Value::Array(entries)) => {
+                let list = match (&segs[0], &segs[1]) {
+                    (Segment::Key(v), Segment::Key(l)) if v == "vehicle" && i == 2 => l,
+                    _ => return None,
+                };
+                match select(Collection::of_key(list)?, entries, k)
+                    .ok()?
+                    .as_slice()
+                {
+                    [one] => entries.get(*one)?,
+                    _ => return None,
+                }
+            }
+            (Segment::Key(k), _) => cur.as_table()?.get(k)?,
+            (Segment::Index(i), _) => cur.as_array()?.get(*i)?,
         };
     }
     Some(cur)

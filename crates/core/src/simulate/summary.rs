@@ -413,7 +413,11 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
             indices::iso2631::iso2631_window(a, win.samples.clone(), fs, w).ok()
         };
         let iso_v = iso(centre_v, Weighting::Wk);
-        let iso_l = if lat { iso(centre_l, Weighting::Wd) } else { None };
+        let iso_l = if lat {
+            iso(centre_l, Weighting::Wd)
+        } else {
+            None
+        };
         let total = iso_v.as_ref().map(|v| {
             indices::iso2631::vibration_total_value(
                 [

@@ -396,11 +396,17 @@ impl Grid {
         invalid_points: usize,
     ) -> SweepError {
         let blamed = source.path().and_then(|p| {
-            self.axes.iter().position(|a| {
-                p == a.key
-                    || p.strip_prefix(a.key.as_str())
-                        .is_some_and(|rest| rest.starts_with('.') || rest.starts_with('['))
-            })
+            // The error is at the axis's key, below it, or at a named part
+            // the axis's key goes through (`vehicle.tyres.gude` for the axis
+            // `vehicle.tyres.gude.stiffness_n_per_m`).
+            let below = |long: &str, short: &str| {
+                long.strip_prefix(short)
+                    .is_some_and(|rest| rest.starts_with('.') || rest.starts_with('['))
+            };
+            let part = p.matches('.').count() >= 2;
+            self.axes
+                .iter()
+                .position(|a| p == a.key || below(p, &a.key) || (part && below(&a.key, p)))
         });
         let pairs = |skip: Option<usize>| {
             self.axes

@@ -14,6 +14,7 @@
 //! `docs/case-format.md` documents every key.
 
 mod resolve;
+pub(crate) mod select;
 pub mod spec;
 #[cfg(test)]
 mod tests;

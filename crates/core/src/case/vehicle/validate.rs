@@ -2,6 +2,7 @@
 //! stiffnesses, existing bodies, unique names after expansion, mirror
 //! copies that do not coincide.
 
+use super::select::Collection;
 use super::spec::{BodySpec, ConnectionSpec, VehicleSpec};
 use crate::case::deser::join_path;
 use crate::case::suggest::closest;
@@ -53,6 +54,20 @@ impl VehicleSpec {
         }
         for (i, t) in self.tyres.iter().enumerate() {
             self.check_body(v, &at(&format!("tyres[{i}].body")), &t.body)?;
+            check_not_a_group(
+                v,
+                &at(&format!("tyres[{i}].name")),
+                Collection::Tyres,
+                &t.name,
+            )?;
+        }
+        for (i, c) in self.connections.iter().enumerate() {
+            let name = match c {
+                ConnectionSpec::AirSpring(b) | ConnectionSpec::TractionLink(b) => &b.name,
+                ConnectionSpec::Damper(a) => &a.name,
+            };
+            let p = at(&format!("connections[{i}].name"));
+            check_not_a_group(v, &p, Collection::Connections, name)?;
         }
         let tyres = self.expanded_tyres_at(v, path)?;
         let mut seen = BTreeSet::new();
@@ -242,4 +257,25 @@ pub(super) fn close3(a: [f64; 3], b: [f64; 3]) -> bool {
 
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+/// A name that is also a group name (`guide`, `air_spring`, `all`) would
+/// make `vehicle.tyres.<name>` ambiguous in key paths.
+fn check_not_a_group(
+    v: &Validator<'_>,
+    path: &str,
+    c: Collection,
+    name: &Option<String>,
+) -> Result<(), CaseError> {
+    match name {
+        Some(n) if c.is_group(n) => Err(v.error(
+            path,
+            format!("\"{n}\""),
+            format!(
+                "is the name of a group in key paths (`vehicle.{}.{n}` selects every such entry): choose another name",
+                c.key()
+            ),
+        )),
+        _ => Ok(()),
+    }
 }

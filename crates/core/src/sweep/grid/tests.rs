@@ -376,3 +376,37 @@ fn a_grid_with_its_base_case_given_is_the_grid_that_reads_it() {
         "{e}"
     );
 }
+
+/// A sweep axis over a group of vehicle parts varies every entry of the
+/// group (issue 11 item 5); a misspelt group stops the sweep naming the
+/// axis, with a suggestion.
+#[test]
+fn an_axis_over_a_group_of_tyres_varies_the_whole_group() {
+    let d = Dir::new();
+    let base =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases/chongqing-pc-22m.toml");
+    let text = format!(
+        "base_case = {:?}\n[axes.vehicle.tyres.running]\nstiffness_n_per_m = [1.18e6, 2.36e6]\n",
+        base.display().to_string()
+    );
+    let g = Grid::from_toml_str(&text, "grid.toml", d.path()).unwrap();
+    g.validate().unwrap();
+    let c = g.case(1).unwrap();
+    let v = c.spec().vehicle.as_ref().unwrap();
+    for t in &v.tyres {
+        let want = if t.kind == crate::vehicle::TyreKind::Running {
+            2.36e6
+        } else {
+            980000.0
+        };
+        assert_eq!(t.stiffness_n_per_m, want, "{:?}", t.name);
+    }
+    let bad = text.replace("tyres.running]", "tyres.runing]");
+    let g = Grid::from_toml_str(&bad, "grid.toml", d.path()).unwrap();
+    let e = g.validate().unwrap_err();
+    assert!(
+        matches!(&e, SweepError::Point(p) if p.axis.as_deref() == Some("vehicle.tyres.runing.stiffness_n_per_m")),
+        "{e}"
+    );
+    assert!(e.to_string().contains("did you mean `running`?"), "{e}");
+}
