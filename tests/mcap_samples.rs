@@ -15,8 +15,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use monorail_vbi_core::app::mcap_example::{ExampleOptions, write_example};
 use monorail_vbi_core::io::foxglove::SceneUpdate;
-use monorail_vbi_core::io::mcap::example::{ExampleOptions, write_example};
 use monorail_vbi_core::io::mcap::{
     CASE_ATTACHMENT, CASE_METADATA, LogCompression, LogOptions, LogSummary, RUN_METADATA, ns_to_s,
 };

@@ -6,7 +6,7 @@
 //! printed once before the timings.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use monorail_vbi_core::io::mcap::example::{ExampleOptions, write_example};
+use monorail_vbi_core::app::mcap_example::{ExampleOptions, write_example};
 use monorail_vbi_core::io::mcap::{LogCompression, LogOptions, McapLog};
 use monorail_vbi_core::io::schema::{BridgePointSample, bridge_point_layout};
 

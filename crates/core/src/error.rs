@@ -19,9 +19,10 @@ pub enum Error {
     /// The vehicle or train cannot be assembled.
     #[error(transparent)]
     Vehicle(#[from] crate::vehicle::VehicleError),
-    /// The irregularity profile cannot be generated.
+    /// The irregularity profile cannot be generated (a measured file that
+    /// cannot be used is [`Error::Case`] instead).
     #[error(transparent)]
-    Irregularity(#[from] crate::irregularity::IrregularityError),
+    Irregularity(crate::irregularity::IrregularityError),
     /// The time integration failed (divergence, singular step matrix).
     #[error(transparent)]
     Sim(#[from] crate::integrate::SimError),
@@ -44,6 +45,17 @@ impl Error {
             Error::Case(_) => true,
             Error::Sweep(e) => e.is_input_error(),
             _ => false,
+        }
+    }
+}
+
+impl From<crate::irregularity::IrregularityError> for Error {
+    /// A measured profile file is the user's input: a case error.
+    fn from(e: crate::irregularity::IrregularityError) -> Self {
+        use crate::irregularity::IrregularityError;
+        match e {
+            IrregularityError::Measured(m) => Error::Case(m.into()),
+            other => Error::Irregularity(other),
         }
     }
 }

@@ -9,8 +9,10 @@
 //! format; [`case`] reads the format, validates it once and builds their
 //! inputs (it depends on them, never the reverse); [`io`] (output formats)
 //! sits beneath [`simulate`] and [`sweep`], and [`app`] (the pipelines the
-//! front ends call) on top. [`table`] (numeric CSV in, aligned text out) is
-//! a leaf every layer may use.
+//! front ends call) on top. [`table`] (numeric CSV in, aligned text out) and
+//! [`suggest`] ("did you mean") are leaves every layer may use.
+//! `ARCHITECTURE.md` draws the graph; a unit test (`layers`) fails on an
+//! import against it.
 //!
 //! Everything is SI inside (m, kg, s, N, rad, Pa); input keys carry their unit
 //! in their name.
@@ -26,9 +28,13 @@ pub mod io;
 pub mod irregularity;
 pub mod modal;
 pub mod simulate;
+pub mod suggest;
 pub mod sweep;
 pub mod table;
 pub mod vehicle;
+
+#[cfg(test)]
+mod layers;
 
 pub use error::{Error, Result};
 

@@ -10,6 +10,8 @@
 //!   coupled solver, a [`job`] turned into a results row.
 //! * [`comfort`]: comfort indices of the columns of a CSV file (`comfort`,
 //!   Python `comfort_csv()`).
+//! * [`mcap_example`]: a synthetic MCAP log with every topic, for the
+//!   readers' tests and the write benchmark.
 //!
 //! It sits on top: `app` uses [`crate::sweep`], [`crate::simulate`],
 //! [`crate::io`] and the model layers; none of them uses `app`. So `io` stays
@@ -18,5 +20,6 @@
 
 pub mod comfort;
 pub mod job;
+pub mod mcap_example;
 pub mod run_log;
 pub mod solver_runner;

@@ -3,13 +3,16 @@
 
 use crate::case::solver::Fidelity;
 use crate::case::vehicle::DofName;
+use crate::indices::limits::{IndexKind, IndexValue};
 use crate::io::OutputError;
 use crate::io::foxglove::{BeamGeometry, CarGeometry, CarPose, SceneBuilder, SceneStyle};
 use crate::io::mcap::{
     ChannelHandle, INDICES_TOPIC, LogOptions, LogSummary, McapLog, SCENE_TOPIC, Throttle,
     body_topic, bridge_topic, tyres_topic,
 };
-use crate::io::schema::{BodyDof, bridge_point_layout, tyre_forces_layout, vehicle_body_layout};
+use crate::io::schema::{
+    BodyDof, IndexRow, bridge_point_layout, tyre_forces_layout, vehicle_body_layout,
+};
 use crate::simulate::prepare::Prepared;
 use crate::simulate::record::{CarProbe, Frame, FrameSink};
 use crate::simulate::summary::Summary;
@@ -88,8 +91,14 @@ impl RunLog {
         opts: &RunLogOptions,
     ) -> Result<RunLog, crate::Error> {
         let mut log = McapLog::create(path, &LogOptions::default())?;
-        log.write_case(&p.case)?;
-        let indices = log.add_indices_channel(INDICES_TOPIC)?;
+        let case = &p.case;
+        log.write_case(
+            case.label(),
+            case.tree(),
+            &case.to_toml(),
+            &case.input_hash(),
+        )?;
+        let indices = log.add_indices_channel(INDICES_TOPIC, &index_kinds())?;
         let mut points = Vec::new();
         let mut cars = Vec::new();
         let mut scene = None;
@@ -238,7 +247,8 @@ impl RunLog {
     /// Writes `/indices` and closes the file (atomically renamed into place).
     pub fn finish(mut self, summary: &Summary) -> Result<LogSummary, OutputError> {
         let t = self.last_t_ns;
-        self.log.write_indices(&self.indices, t, &summary.indices)?;
+        self.log
+            .write_indices(&self.indices, t, index_rows(&summary.indices))?;
         self.log.finish()
     }
 }
@@ -303,5 +313,62 @@ impl FrameSink for RunLog {
             self.log.write(ch, t, msg)?;
         }
         Ok(())
+    }
+}
+
+/// Every index kind by name: the values `/indices` allows for `kind`.
+pub(crate) fn index_kinds() -> Vec<serde_json::Value> {
+    IndexKind::ALL
+        .iter()
+        .filter_map(|k| serde_json::to_value(k).ok())
+        .collect()
+}
+
+/// The rows of the `/indices` message: the summary's indices as judged.
+pub(crate) fn index_rows(rows: &[IndexValue]) -> Vec<IndexRow<'_, IndexKind>> {
+    rows.iter()
+        .map(|r| IndexRow {
+            name: &r.name,
+            kind: r.kind,
+            value: r.value,
+            unit: r.unit,
+            limit: r.limit,
+            utilisation: r.utilisation,
+            pass: r.pass,
+            grade: r.grade,
+            source: &r.source,
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::schema::{IndicesMessage, indices_schema};
+
+    #[test]
+    fn indices_message_leaves_out_absent_and_non_finite_numbers() {
+        let limits = crate::indices::limits::Limits::defaults();
+        let rows = [
+            limits.judge(
+                IndexKind::BridgeVerticalDeflection,
+                "span1.mid",
+                0.03,
+                Some(22.0),
+            ),
+            limits.judge(IndexKind::ImpactCoefficient, "span1.mid", f64::NAN, None),
+        ];
+        let v = serde_json::to_value(IndicesMessage::new(2.0, index_rows(&rows))).unwrap();
+        // 30 mm > L/800 = 27.5 mm: one failure.
+        assert_eq!(v["n_fail"], 1);
+        assert_eq!(v["indices"][0]["kind"], "bridge_vertical_deflection");
+        assert_eq!(v["indices"][0]["pass"], false);
+        let second = v["indices"][1].as_object().unwrap();
+        for key in ["value", "limit", "utilisation", "pass"] {
+            assert!(!second.contains_key(key), "{key} should be left out");
+        }
+        let kinds = &indices_schema(&index_kinds())["properties"]["indices"]["items"]["properties"]
+            ["kind"]["enum"];
+        assert_eq!(kinds.as_array().unwrap().len(), IndexKind::ALL.len());
     }
 }

@@ -1,6 +1,7 @@
 //! Input errors: every one names the file, the key path, the offending value
 //! and what is allowed.
 
+use crate::irregularity::MeasuredError;
 use std::fmt;
 
 /// An error in a case, vehicle, grid or data file supplied by the user.
@@ -116,6 +117,43 @@ impl CaseError {
         full.strip_prefix(&prefix)
             .map(str::to_string)
             .unwrap_or(full)
+    }
+}
+
+impl From<MeasuredError> for CaseError {
+    /// A measured profile file as an input error: file, `line L, column C`,
+    /// value and what is allowed.
+    fn from(e: MeasuredError) -> Self {
+        let file = e.file().to_string();
+        match e {
+            MeasuredError::Io { source, .. } => CaseError::Io {
+                file,
+                message: source.to_string(),
+            },
+            MeasuredError::Csv { source, .. } => CaseError::Syntax {
+                file,
+                message: source.to_string(),
+            },
+            MeasuredError::Invalid {
+                place,
+                value,
+                allowed,
+                ..
+            } => CaseError::Invalid {
+                file,
+                path: place,
+                value,
+                allowed,
+            },
+            // The file's structure (empty, too few rows): its message.
+            other => {
+                let full = other.to_string();
+                let message = full
+                    .strip_prefix(&format!("{file}: "))
+                    .map_or(full.clone(), str::to_string);
+                CaseError::Syntax { file, message }
+            }
+        }
     }
 }
 

@@ -33,7 +33,9 @@ pub mod output;
 pub mod overrides;
 pub mod sections;
 pub mod solver;
-pub mod suggest;
+// "Did you mean" lives beneath every layer (a measured CSV's header uses it
+// too); the case format's modules reach it as `case::suggest`.
+pub use crate::suggest;
 pub mod train;
 pub mod validate;
 pub mod vehicle;

@@ -32,4 +32,7 @@ pub enum SimError {
         /// Simulation time.
         t_s: f64,
     },
+    /// The vehicle cannot be run (no static equilibrium on a rigid track).
+    #[error(transparent)]
+    Vehicle(#[from] crate::vehicle::VehicleError),
 }

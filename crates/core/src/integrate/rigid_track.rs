@@ -8,6 +8,7 @@
 //! `ṡ = ±v dr/dx` (the rate term of the moving contact). It starts from
 //! the static equilibrium and is integrated with [`LtiStepper`].
 
+use super::SimError;
 use super::lti::LtiStepper;
 use super::scheme::Scheme;
 use crate::irregularity::TrackPath;
@@ -59,7 +60,7 @@ pub fn run_car<P>(
     model: &VehicleModel,
     profile: &P,
     run: &RigidTrackRun,
-) -> Result<RigidTrackResult, crate::Error>
+) -> Result<RigidTrackResult, SimError>
 where
     P: Fn(TrackPath, f64) -> (f64, f64),
 {
@@ -142,7 +143,7 @@ pub fn run_train<P>(
     train: &Train,
     profile: &P,
     run: &RigidTrackRun,
-) -> Result<Vec<RigidTrackResult>, crate::Error>
+) -> Result<Vec<RigidTrackResult>, SimError>
 where
     P: Fn(TrackPath, f64) -> (f64, f64),
 {

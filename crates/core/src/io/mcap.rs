@@ -38,8 +38,6 @@
 //! # Ok::<(), monorail_vbi_core::io::OutputError>(())
 //! ```
 
-pub mod example;
-
 use std::borrow::Cow;
 use std::collections::BTreeMap;
 use std::io::{Seek, Write};
@@ -53,9 +51,7 @@ use serde::Serialize;
 use super::OutputError;
 use super::atomic::AtomicFile;
 use super::foxglove::{SCENE_UPDATE_SCHEMA, scene_update_schema};
-use super::schema::{FlatLayout, INDICES_SCHEMA, IndicesMessage, indices_schema};
-use crate::case::Case;
-use crate::indices::limits::IndexValue;
+use super::schema::{FlatLayout, INDICES_SCHEMA, IndexRow, IndicesMessage, indices_schema};
 
 /// Schema encoding of every channel.
 pub const SCHEMA_ENCODING: &str = "jsonschema";
@@ -248,20 +244,25 @@ impl McapLog {
         self.add_channel(topic, SCENE_UPDATE_SCHEMA, &schema, None)
     }
 
-    /// Adds the `/indices` channel (schema [`indices_schema`]); write the
-    /// summary once with [`McapLog::write_indices`].
-    pub fn add_indices_channel(&mut self, topic: &str) -> Result<ChannelHandle, OutputError> {
-        let schema = indices_schema().to_string();
+    /// Adds the `/indices` channel (schema [`indices_schema`] over the
+    /// index `kinds`); write the summary once with
+    /// [`McapLog::write_indices`].
+    pub fn add_indices_channel(
+        &mut self,
+        topic: &str,
+        kinds: &[serde_json::Value],
+    ) -> Result<ChannelHandle, OutputError> {
+        let schema = indices_schema(kinds).to_string();
         self.add_channel(topic, INDICES_SCHEMA, &schema, None)
     }
 
     /// Writes the summary indices (`summary.json` rows) at `t_ns`, usually
     /// the end time, as an [`IndicesMessage`].
-    pub fn write_indices(
+    pub fn write_indices<K: serde::Serialize>(
         &mut self,
         channel: &ChannelHandle,
         t_ns: u64,
-        rows: &[IndexValue],
+        rows: Vec<IndexRow<'_, K>>,
     ) -> Result<(), OutputError> {
         self.write(channel, t_ns, &IndicesMessage::new(ns_to_s(t_ns), rows))
     }
@@ -419,22 +420,13 @@ impl McapLog {
             })
     }
 
-    /// Records the resolved case: metadata [`CASE_METADATA`] (every key by
-    /// its dotted path), metadata [`RUN_METADATA`] (tool version, input
-    /// hash, case label) and the attachment [`CASE_ATTACHMENT`] (the
-    /// resolved case as TOML, re-readable as a case file).
-    pub fn write_case(&mut self, case: &Case) -> Result<(), OutputError> {
-        self.write_case_parts(
-            case.label(),
-            case.tree(),
-            &case.to_toml(),
-            &case.input_hash(),
-        )
-    }
-
-    /// [`McapLog::write_case`] from its parts: a label, the resolved tree,
-    /// its TOML text and its input hash.
-    pub fn write_case_parts(
+    /// Records the resolved case from its parts (a label, the resolved
+    /// tree, its TOML text and its input hash): metadata [`CASE_METADATA`]
+    /// (every key by its dotted path), metadata [`RUN_METADATA`] (tool
+    /// version, input hash, case label) and the attachment
+    /// [`CASE_ATTACHMENT`] (the resolved case as TOML, re-readable as a case
+    /// file).
+    pub fn write_case(
         &mut self,
         label: &str,
         tree: &toml::Table,

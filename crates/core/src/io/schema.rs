@@ -21,7 +21,6 @@
 use serde::Serialize;
 use serde_json::ser::{CompactFormatter, Formatter};
 
-use crate::indices::limits::{IndexKind, IndexValue};
 use serde_json::{Map, Value, json};
 
 /// Name of the time field every flat message starts with.
@@ -366,15 +365,16 @@ pub fn tyre_forces_layout(tyres: &[&str]) -> FlatLayout {
     l
 }
 
-/// One row of [`IndicesMessage`]: an [`IndexValue`] as in `summary.json`,
-/// except that absent and non-finite numbers are left out instead of being
-/// `null` (JSON numbers are finite; our messages hold no `null`).
+/// One row of [`IndicesMessage`]: an index as in `summary.json`, except
+/// that absent and non-finite numbers are left out instead of being `null`
+/// (JSON numbers are finite; our messages hold no `null`). `K` is the
+/// index kind, serialized as its name.
 #[derive(Debug, Clone, Serialize)]
-pub struct IndexRow<'a> {
+pub struct IndexRow<'a, K> {
     /// Where the index was taken (`beam0.span1.midspan`).
     pub name: &'a str,
     /// Which index (`bridge_vertical_deflection`, …).
-    pub kind: IndexKind,
+    pub kind: K,
     /// The value (left out if not finite).
     #[serde(skip_serializing_if = "not_finite")]
     pub value: f64,
@@ -406,45 +406,29 @@ fn no_finite(v: &Option<f64>) -> bool {
 
 /// The `/indices` message: the run's summary once, at the end time.
 #[derive(Debug, Clone, Serialize)]
-pub struct IndicesMessage<'a> {
+pub struct IndicesMessage<'a, K> {
     /// Simulation time of the summary, s.
     pub t_s: f64,
     /// Number of indices that exceed their limit.
     pub n_fail: usize,
     /// Every index, in `summary.json` order.
-    pub indices: Vec<IndexRow<'a>>,
+    pub indices: Vec<IndexRow<'a, K>>,
 }
 
-impl<'a> IndicesMessage<'a> {
+impl<'a, K> IndicesMessage<'a, K> {
     /// The message for `rows` at `t_s`.
-    pub fn new(t_s: f64, rows: &'a [IndexValue]) -> Self {
+    pub fn new(t_s: f64, rows: Vec<IndexRow<'a, K>>) -> Self {
         IndicesMessage {
             t_s,
             n_fail: rows.iter().filter(|r| r.pass == Some(false)).count(),
-            indices: rows
-                .iter()
-                .map(|r| IndexRow {
-                    name: &r.name,
-                    kind: r.kind,
-                    value: r.value,
-                    unit: r.unit,
-                    limit: r.limit,
-                    utilisation: r.utilisation,
-                    pass: r.pass,
-                    grade: r.grade,
-                    source: &r.source,
-                })
-                .collect(),
+            indices: rows,
         }
     }
 }
 
-/// JSON Schema of [`IndicesMessage`] (`monorail_vbi.Indices`).
-pub fn indices_schema() -> Value {
-    let kinds: Vec<Value> = IndexKind::ALL
-        .iter()
-        .filter_map(|k| serde_json::to_value(k).ok())
-        .collect();
+/// JSON Schema of [`IndicesMessage`] (`monorail_vbi.Indices`); `kinds` are
+/// the names an index kind may take.
+pub fn indices_schema(kinds: &[Value]) -> Value {
     let number = |d: &str| json!({"type": "number", "description": d});
     json!({
         "title": INDICES_SCHEMA,
@@ -601,31 +585,5 @@ mod tests {
         let l = tyre_forces_layout(&["run_b1_fl", "guide_b1_fr"]);
         assert_eq!(l.fields()[1].name, "guide_b1_fr_N");
         assert_eq!(l.fields()[1].unit, "N");
-    }
-
-    #[test]
-    fn indices_message_leaves_out_absent_and_non_finite_numbers() {
-        let limits = crate::indices::limits::Limits::defaults();
-        let rows = [
-            limits.judge(
-                IndexKind::BridgeVerticalDeflection,
-                "span1.mid",
-                0.03,
-                Some(22.0),
-            ),
-            limits.judge(IndexKind::ImpactCoefficient, "span1.mid", f64::NAN, None),
-        ];
-        let v = serde_json::to_value(IndicesMessage::new(2.0, &rows)).unwrap();
-        // 30 mm > L/800 = 27.5 mm: one failure.
-        assert_eq!(v["n_fail"], 1);
-        assert_eq!(v["indices"][0]["kind"], "bridge_vertical_deflection");
-        assert_eq!(v["indices"][0]["pass"], false);
-        let second = v["indices"][1].as_object().unwrap();
-        for key in ["value", "limit", "utilisation", "pass"] {
-            assert!(!second.contains_key(key), "{key} should be left out");
-        }
-        let kinds =
-            &indices_schema()["properties"]["indices"]["items"]["properties"]["kind"]["enum"];
-        assert_eq!(kinds.as_array().unwrap().len(), IndexKind::ALL.len());
     }
 }

@@ -21,7 +21,6 @@ use super::profile::{GenerationInfo, Grid, Profile, ProfileSet};
 use super::request::{LeftRight, MeasuredRequest, ProfileRequest, Sampling, SamplingMethod};
 use super::synthesis::{Band, OneSidedPsd, TrigSeries, fft_sample};
 use super::{IrregularityError, TrackPath};
-use crate::Error;
 
 /// Margin before and after the bridge of the preview range, m.
 pub const PREVIEW_MARGIN_M: f64 = 100.0;
@@ -54,21 +53,22 @@ pub const MAX_NODES: u64 = 10_000_000;
 /// same `dx_m` give bit-identical values on the nodes they share; with `fft`
 /// a different range or spacing gives another, statistically equivalent,
 /// sample. `none` returns zero profiles without storage. A measured file is
-/// read here; a file that cannot be read or parsed is [`Error::Case`] (it
-/// is the user's input). The request is taken as valid (the case format
+/// read here; a file that cannot be read or parsed is
+/// [`IrregularityError::Measured`] (the user's input: the crate's error
+/// reports it as a case error). The request is taken as valid (the case format
 /// checks its keys before it builds one).
 pub fn generate(
     request: &ProfileRequest,
     x_start_m: f64,
     x_end_m: f64,
     dx_m: f64,
-) -> Result<ProfileSet, Error> {
+) -> Result<ProfileSet, IrregularityError> {
     let (grid, j0) = lattice(x_start_m, x_end_m, dx_m)?;
     type Psds = [Box<dyn OneSidedPsd>; 6];
     let (sampling, left_right, psds): (&Sampling, LeftRight, Psds) = match request {
         ProfileRequest::None => return Ok(ProfileSet::zero(grid)),
         ProfileRequest::Aar { params, sampling } => {
-            return Ok(aar_paths(params, sampling, grid, j0)?);
+            return aar_paths(params, sampling, grid, j0);
         }
         ProfileRequest::Measured(m) => return measured_paths(m, grid),
         ProfileRequest::Iso8608 {
@@ -99,14 +99,7 @@ pub fn generate(
             (sampling, *left_right, psds)
         }
     };
-    Ok(per_path(
-        request.kind(),
-        sampling,
-        left_right,
-        &psds,
-        grid,
-        j0,
-    )?)
+    per_path(request.kind(), sampling, left_right, &psds, grid, j0)
 }
 
 /// The grid covering the range, anchored at x = 0, and its first index.
@@ -333,7 +326,7 @@ fn aar_paths(
 }
 
 /// Measured: read, resample, scale.
-fn measured_paths(m: &MeasuredRequest, grid: Grid) -> Result<ProfileSet, Error> {
+fn measured_paths(m: &MeasuredRequest, grid: Grid) -> Result<ProfileSet, IrregularityError> {
     let data = read_csv(&m.file)?;
     let mut info = GenerationInfo {
         kind: "measured".into(),
@@ -499,7 +492,7 @@ mod tests {
         );
         assert!(matches!(
             generate(&request, 0.0, 30.0, 0.3),
-            Err(Error::Irregularity(IrregularityError::TooCoarse { .. }))
+            Err(IrregularityError::TooCoarse { .. })
         ));
         assert!(
             generate(&ProfileRequest::None, 0.0, 10.0, 0.1)

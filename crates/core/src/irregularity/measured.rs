@@ -10,10 +10,83 @@
 
 use super::TrackPath;
 use super::profile::{Grid, Profile, hermite};
-use crate::case::CaseError;
-use crate::case::suggest::closest;
+use crate::suggest::closest;
 use crate::table::csv::{CsvError, CsvOptions, NumericCsv};
 use std::path::Path;
+
+/// A measured profile file that cannot be used. It is the user's input:
+/// the case layer reports it as an input error naming the file, the line,
+/// the column and the value.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MeasuredError {
+    /// The file cannot be read.
+    #[error("{file}: cannot read the file")]
+    Io {
+        /// File label.
+        file: String,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The file is not a numeric CSV (the reader's error gives the line).
+    #[error("{file}: not a numeric CSV")]
+    Csv {
+        /// File label.
+        file: String,
+        /// The reader's error.
+        #[source]
+        source: CsvError,
+    },
+    /// The file has no header row.
+    #[error("{file}: the file is empty: expected a header row `x_m,<path>,...`")]
+    Empty {
+        /// File label.
+        file: String,
+    },
+    /// A header name or a value that is not allowed.
+    #[error("{file}: {place} = {value}: {allowed}")]
+    Invalid {
+        /// File label.
+        file: String,
+        /// Where: `line 4, column x_m`.
+        place: String,
+        /// The value as written.
+        value: String,
+        /// What is allowed.
+        allowed: String,
+    },
+    /// Fewer than two data rows.
+    #[error("{file}: {rows} data rows: a profile needs at least 2")]
+    TooFewRows {
+        /// File label.
+        file: String,
+        /// Data rows found.
+        rows: usize,
+    },
+}
+
+impl MeasuredError {
+    /// The file label.
+    pub fn file(&self) -> &str {
+        match self {
+            MeasuredError::Io { file, .. }
+            | MeasuredError::Csv { file, .. }
+            | MeasuredError::Empty { file }
+            | MeasuredError::Invalid { file, .. }
+            | MeasuredError::TooFewRows { file, .. } => file,
+        }
+    }
+
+    /// Where in the file the error is (`line 4, column x_m`), if it is at
+    /// one place.
+    pub fn path(&self) -> Option<&str> {
+        match self {
+            MeasuredError::Invalid { place, .. } => Some(place),
+            _ => None,
+        }
+    }
+}
 
 /// A measured profile as read: stations and one column per path given.
 #[derive(Debug, Clone, PartialEq)]
@@ -23,36 +96,36 @@ pub struct MeasuredProfile {
 }
 
 /// Reads and checks a CSV profile file.
-pub fn read_csv(path: &Path) -> Result<MeasuredProfile, CaseError> {
+pub fn read_csv(path: &Path) -> Result<MeasuredProfile, MeasuredError> {
     let label = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| CaseError::Io {
+    let text = std::fs::read_to_string(path).map_err(|source| MeasuredError::Io {
         file: label.clone(),
-        message: e.to_string(),
+        source,
     })?;
     parse_csv(&text, &label)
 }
 
 /// Parses CSV text ([`crate::table::csv`], with comments); errors name
 /// `label`, the line and the column.
-pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, CaseError> {
-    let invalid = |line: u64, col: &str, value: &str, allowed: String| {
-        CaseError::invalid(label, format!("line {line}, column {col}"), value, allowed)
+pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, MeasuredError> {
+    let invalid = |line: u64, col: &str, value: &str, allowed: String| MeasuredError::Invalid {
+        file: label.into(),
+        place: format!("line {line}, column {col}"),
+        value: value.into(),
+        allowed,
     };
     let csv_error = |e: CsvError| match e {
         CsvError::NotANumber {
             line, name, field, ..
         } => invalid(line, &name, &field, "must be a finite number".into()),
-        other => CaseError::Syntax {
+        source => MeasuredError::Csv {
             file: label.into(),
-            message: other.to_string(),
+            source,
         },
     };
     let mut csv = NumericCsv::from_text(text, CsvOptions { comments: true }).map_err(csv_error)?;
     if csv.names().is_empty() {
-        return Err(CaseError::Syntax {
-            file: label.into(),
-            message: "the file is empty: expected a header row `x_m,<path>,...`".into(),
-        });
+        return Err(MeasuredError::Empty { file: label.into() });
     }
     let header_line = csv.header_line();
     let names: Vec<&str> = TrackPath::ALL.iter().map(|p| p.name()).collect();
@@ -125,9 +198,9 @@ pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, CaseError> 
         }
     }
     if x_m.len() < 2 {
-        return Err(CaseError::Syntax {
+        return Err(MeasuredError::TooFewRows {
             file: label.into(),
-            message: format!("{} data rows: a profile needs at least 2", x_m.len()),
+            rows: x_m.len(),
         });
     }
     Ok(MeasuredProfile {

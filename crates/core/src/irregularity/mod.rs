@@ -59,15 +59,19 @@ mod request;
 pub mod synthesis;
 
 pub use generate::{MAX_NODES, PREVIEW_MARGIN_M, default_dx_m, generate, preview_range_m};
+pub use measured::MeasuredError;
 pub use path::TrackPath;
 pub use profile::{GenerationInfo, Grid, Profile, ProfileSet};
 pub use request::{LeftRight, MeasuredRequest, ProfileRequest, Sampling, SamplingMethod};
 
-/// Errors while generating irregularity profiles (a measured file that
-/// cannot be read is an input error instead).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+/// Errors while generating irregularity profiles.
+#[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum IrregularityError {
+    /// A measured profile file cannot be used (the user's input: reported
+    /// as an input error, see [`MeasuredError`]).
+    #[error(transparent)]
+    Measured(#[from] MeasuredError),
     /// The requested grid is not usable.
     #[error(
         "cannot sample an irregularity profile on x = {x_start_m} … {x_end_m} m with spacing {dx_m} m: {reason}"

@@ -77,7 +77,12 @@ impl FakeRunner {
 
     fn write_mcap(case: &Case, req: &McapRequest, x: f64) -> Result<(), crate::Error> {
         let mut log = McapLog::create(&req.path, &LogOptions::default())?;
-        log.write_case(case)?;
+        log.write_case(
+            case.label(),
+            case.tree(),
+            &case.to_toml(),
+            &case.input_hash(),
+        )?;
         let layout = FlatLayout::new(
             "monorail_vbi.FakeSignal",
             "Test-only signal of the sweep's fake runner",

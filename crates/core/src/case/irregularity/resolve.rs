@@ -94,6 +94,6 @@ impl IrregularitySpec {
     /// fails as a case file would (reported against `<irregularity spec>`).
     pub fn generate(&self, x_start_m: f64, x_end_m: f64, dx_m: f64) -> Result<ProfileSet, Error> {
         self.validate(&Validator::new("<irregularity spec>"), "irregularity")?;
-        generate(&self.request(), x_start_m, x_end_m, dx_m)
+        Ok(generate(&self.request(), x_start_m, x_end_m, dx_m)?)
     }
 }

@@ -301,8 +301,7 @@ fn case_metadata_and_attachment_are_written() {
     let text = "title = \"demo\"\n[train]\nspeed_kmh = 60.0\ncars = [{ name = \"a\" }, { name = \"b\" }]\n";
     let tree: toml::Table = toml::from_str(text).unwrap();
     let mut log = McapLog::create(&path, &LogOptions::default()).unwrap();
-    log.write_case_parts("demo.toml", &tree, text, "abc123")
-        .unwrap();
+    log.write_case("demo.toml", &tree, text, "abc123").unwrap();
     let s = log.finish().unwrap();
     assert_eq!((s.metadata_count, s.attachment_count), (2, 1));
 

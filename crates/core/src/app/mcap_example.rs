@@ -12,13 +12,14 @@
 use std::f64::consts::PI;
 use std::path::Path;
 
-use super::{
-    INDICES_TOPIC, LogOptions, LogSummary, McapLog, SCENE_TOPIC, Throttle, body_topic,
-    bridge_topic, step_time_ns, tyres_topic,
-};
+use super::run_log::{index_kinds, index_rows};
 use crate::indices::limits::{IndexKind, Limits};
 use crate::io::OutputError;
 use crate::io::foxglove::{BeamGeometry, CarGeometry, CarPose, SceneBuilder, SceneStyle};
+use crate::io::mcap::{
+    INDICES_TOPIC, LogOptions, LogSummary, McapLog, SCENE_TOPIC, Throttle, body_topic,
+    bridge_topic, ns_to_s, step_time_ns, tyres_topic,
+};
 use crate::io::schema::{
     BodyDof, BridgePointSample, bridge_point_layout, tyre_forces_layout, vehicle_body_layout,
 };
@@ -242,7 +243,7 @@ pub fn write_example(
         car_channels.push((body, tyres));
     }
     let scene_channel = log.add_scene_channel(SCENE_TOPIC)?;
-    let indices_channel = log.add_indices_channel(INDICES_TOPIC)?;
+    let indices_channel = log.add_indices_channel(INDICES_TOPIC, &index_kinds())?;
 
     let nodes_per_beam = 23;
     let beams: Vec<BeamGeometry> = (0..2)
@@ -278,7 +279,7 @@ pub fn write_example(
     let mut t_ns = 0;
     for step in 0..options.steps() {
         t_ns = step_time_ns(step, dt_ns);
-        let t = super::ns_to_s(t_ns);
+        let t = ns_to_s(t_ns);
         for (p, ch) in point_channels.iter().enumerate() {
             let s = bridge_sample(p, t, options.cars);
             max_defl[p] = max_defl[p].max(-s.uz_m);
@@ -346,7 +347,7 @@ pub fn write_example(
         reduction,
         None,
     ));
-    log.write_indices(&indices_channel, t_ns, &rows)?;
+    log.write_indices(&indices_channel, t_ns, index_rows(&rows))?;
 
     let case_text = format!(
         "title = \"synthetic MCAP example (not a simulation)\"\n\n[example]\nduration_s = {:?}\nrate_hz = {:?}\nscene_rate_hz = {:?}\ncars = {}\nspan_m = {SPAN_M:?}\nspeed_kmh = 60.0\n",
@@ -357,7 +358,7 @@ pub fn write_example(
         message: format!("example case: {e}"),
     })?;
     let hash = crate::case::hash_table(&tree);
-    log.write_case_parts("synthetic-example", &tree, &case_text, &hash)?;
+    log.write_case("synthetic-example", &tree, &case_text, &hash)?;
     log.finish()
 }
 
