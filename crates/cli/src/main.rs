@@ -2,12 +2,12 @@
 //!
 //! Argument parsing, printing and progress live here; all logic is callable
 //! from the core. Exit status: 0 on success, 2 for bad input (case, vehicle,
-//! grid, CSV or arguments), 1 when a computation fails.
+//! grid, CSV or arguments), 1 when a computation fails, 130 for a sweep
+//! stopped by Ctrl-C (decided by `commands::CliError::exit_status`).
 
 mod commands;
 
 use clap::{Parser, Subcommand};
-use monorail_vbi_core as core;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -60,24 +60,10 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(exit_status(&e))
+            let status = e.exit_status();
+            // The message and its causes, joined by ": " (anyhow's `{:#}`).
+            eprintln!("error: {:#}", anyhow::Error::from(e));
+            ExitCode::from(status.code())
         }
     }
-}
-
-/// 2 for the user's input, 130 for a sweep stopped by Ctrl-C, 1 for
-/// anything else.
-fn exit_status(e: &anyhow::Error) -> u8 {
-    if e.downcast_ref::<commands::sweep::Interrupted>().is_some() {
-        return 130;
-    }
-    let input = e
-        .downcast_ref::<core::Error>()
-        .is_some_and(core::Error::is_input_error)
-        || e.downcast_ref::<core::case::CaseError>().is_some()
-        || e.downcast_ref::<core::sweep::SweepError>()
-            .is_some_and(core::sweep::SweepError::is_input_error)
-        || e.downcast_ref::<commands::UsageError>().is_some();
-    if input { 2 } else { 1 }
 }

@@ -1,6 +1,7 @@
 //! Top-level error of the core crate: one variant per layer.
 
 use crate::case::CaseError;
+use crate::sweep::SweepError;
 
 /// Any error the engine reports. Bad input is always [`Error::Case`]; the CLI
 /// maps it to exit status 2.
@@ -34,18 +35,47 @@ pub enum Error {
     Output(#[from] crate::io::OutputError),
     /// A sweep cannot run (grid, output directory).
     #[error(transparent)]
-    Sweep(#[from] crate::sweep::SweepError),
+    Sweep(#[from] SweepError),
+}
+
+/// How a failure ends the process: the one place that decides the exit
+/// status of the front ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExitStatus {
+    /// A computation or an output failed: 1.
+    Failure,
+    /// The user's input is bad (case, vehicle, grid, CSV, arguments): 2.
+    BadInput,
+    /// Stopped by a signal before the work was done: 130 (as for SIGINT).
+    Interrupted,
+}
+
+impl ExitStatus {
+    /// The process exit code.
+    pub fn code(self) -> u8 {
+        match self {
+            ExitStatus::Failure => 1,
+            ExitStatus::BadInput => 2,
+            ExitStatus::Interrupted => 130,
+        }
+    }
 }
 
 impl Error {
+    /// The exit status this error ends the process with.
+    pub fn exit_status(&self) -> ExitStatus {
+        match self {
+            Error::Case(_) => ExitStatus::BadInput,
+            Error::Sweep(SweepError::Interrupted { .. }) => ExitStatus::Interrupted,
+            Error::Sweep(e) if e.is_input_error() => ExitStatus::BadInput,
+            _ => ExitStatus::Failure,
+        }
+    }
+
     /// Whether the error is the user's input (exit status 2) rather than a
     /// failure of the computation.
     pub fn is_input_error(&self) -> bool {
-        match self {
-            Error::Case(_) => true,
-            Error::Sweep(e) => e.is_input_error(),
-            _ => false,
-        }
+        self.exit_status() == ExitStatus::BadInput
     }
 }
 

@@ -36,7 +36,7 @@ pub mod vehicle;
 #[cfg(test)]
 mod layers;
 
-pub use error::{Error, Result};
+pub use error::{Error, ExitStatus, Result};
 
 /// Version of this crate (and of the tool), as written into outputs.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

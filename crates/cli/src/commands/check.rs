@@ -17,7 +17,7 @@ pub struct Args {
 }
 
 /// Runs `check`: dispatches on the kind of file.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args) -> super::CliResult {
     if super::check_vehicle::is_vehicle_file(&args.file) {
         return super::check_vehicle::run(&args.file, args.json);
     }
@@ -25,7 +25,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 }
 
 /// Validates a case, builds its bridge and prints the summary.
-pub fn check_case(file: &Path, json: bool) -> anyhow::Result<()> {
+pub fn check_case(file: &Path, json: bool) -> super::CliResult {
     let case = Case::from_file(file)?;
     let bridge = bridge(&case)?;
     let s = ModelSummary::of(&bridge);

@@ -14,7 +14,7 @@ pub fn is_vehicle_file(path: &Path) -> bool {
 
 /// Validates the vehicle and prints the summary (JSON contract in
 /// `docs/outputs.md`).
-pub fn run(path: &Path, json: bool) -> anyhow::Result<()> {
+pub fn run(path: &Path, json: bool) -> super::CliResult {
     let spec = VehicleSpec::from_file(path)?;
     let model = VehicleModel::new(&spec.input()?, PassengerLoad::Empty)
         .map_err(monorail_vbi_core::Error::from)?;

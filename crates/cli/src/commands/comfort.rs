@@ -44,14 +44,17 @@ impl From<DirectionArg> for Direction {
 }
 
 /// Runs `comfort`.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args) -> super::CliResult {
     let direction = Direction::from(args.direction);
     let ComfortCsv {
         fs_hz: fs,
         columns: rows,
     } = comfort_csv(&args.file, direction)?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&rows).map_err(anyhow::Error::from)?
+        );
         return Ok(());
     }
     println!(

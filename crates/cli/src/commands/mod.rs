@@ -8,7 +8,58 @@ pub mod profile;
 pub mod run;
 pub mod sweep;
 
+use monorail_vbi_core as core;
+
 /// A bad command-line argument found after parsing (exit status 2).
 #[derive(Debug, thiserror::Error)]
 #[error("{0}")]
 pub struct UsageError(pub String);
+
+/// Why a command failed. Its exit status is decided once, by
+/// [`CliError::exit_status`]: the core's errors say theirs
+/// ([`core::Error::exit_status`]), a bad argument is bad input, anything
+/// else (a file the CLI itself cannot write or read back) a failure.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// An error of the engine.
+    #[error(transparent)]
+    Core(#[from] core::Error),
+    /// A bad argument.
+    #[error(transparent)]
+    Usage(#[from] UsageError),
+    /// Anything else the CLI does itself (printing, its own files).
+    #[error(transparent)]
+    Other(#[from] anyhow::Error),
+}
+
+impl CliError {
+    /// The exit status of the process.
+    pub fn exit_status(&self) -> core::ExitStatus {
+        match self {
+            CliError::Core(e) => e.exit_status(),
+            CliError::Usage(_) => core::ExitStatus::BadInput,
+            CliError::Other(_) => core::ExitStatus::Failure,
+        }
+    }
+}
+
+impl From<core::case::CaseError> for CliError {
+    fn from(e: core::case::CaseError) -> Self {
+        CliError::Core(e.into())
+    }
+}
+
+impl From<core::sweep::SweepError> for CliError {
+    fn from(e: core::sweep::SweepError) -> Self {
+        CliError::Core(e.into())
+    }
+}
+
+impl From<core::io::OutputError> for CliError {
+    fn from(e: core::io::OutputError) -> Self {
+        CliError::Core(e.into())
+    }
+}
+
+/// The result of a command.
+pub type CliResult<T = ()> = Result<T, CliError>;

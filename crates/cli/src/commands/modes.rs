@@ -18,7 +18,7 @@ pub struct Args {
 }
 
 /// Runs `modes`.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args) -> super::CliResult {
     let case = Case::from_file(&args.file)?;
     let BridgeModes {
         bridge,

@@ -1,7 +1,7 @@
 //! `monorail-vbi profile CASE --out profile.csv [--x-start-m X] [--length-m L] [--dx-m D]`:
 //! writes the irregularity profiles the train will run over.
 
-use super::UsageError;
+use super::{CliError, UsageError};
 use monorail_vbi_core::Error;
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::io::atomic::AtomicFile;
@@ -39,7 +39,7 @@ pub struct Args {
 }
 
 /// Runs `profile`.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args) -> super::CliResult {
     let case = Case::from_file(&args.case)?;
     let spec = case.spec();
     // With a train and no range given: exactly the profiles `run` uses (its
@@ -72,14 +72,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .irregularity
         .generate(x0, x0 + length, dx)
         .map_err(|e| match e {
-            Error::Irregularity(e) => anyhow::Error::from(UsageError(e.to_string())),
-            other => anyhow::Error::from(other),
+            Error::Irregularity(e) => CliError::from(UsageError(e.to_string())),
+            other => CliError::from(other),
         })?;
     write_and_report(&args.out, &set, "a preview range")
 }
 
 /// Writes `set` to `out` and prints its grid and per-path statistics.
-fn write_and_report(out: &Path, set: &irregularity::ProfileSet, range: &str) -> anyhow::Result<()> {
+fn write_and_report(out: &Path, set: &irregularity::ProfileSet, range: &str) -> super::CliResult {
     write_atomically(out, |w| set.write_csv(w))?;
     let g = set.grid();
     println!(
@@ -116,13 +116,13 @@ fn write_and_report(out: &Path, set: &irregularity::ProfileSet, range: &str) -> 
 fn write_atomically(
     out: &Path,
     write: impl FnOnce(&mut AtomicFile) -> std::io::Result<()>,
-) -> anyhow::Result<()> {
+) -> super::CliResult {
     if out.file_name().is_none() {
         return Err(UsageError(format!("--out {}: not a file name", out.display())).into());
     }
     let mut file = AtomicFile::create(out)?;
     if let Err(e) = write(&mut file) {
-        anyhow::bail!("cannot write {}: {e}", out.display());
+        return Err(anyhow::anyhow!("cannot write {}: {e}", out.display()).into());
     }
     file.commit_synced()?;
     Ok(())

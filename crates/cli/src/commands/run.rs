@@ -64,7 +64,7 @@ pub fn parse_sets(sets: &[String]) -> Result<Vec<(String, toml::Value)>, UsageEr
 }
 
 /// Runs `run`.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args) -> super::CliResult {
     let sets = parse_sets(&args.set)?;
     if !(args.mcap_rate_hz > 0.0 && args.mcap_rate_hz.is_finite()) {
         return Err(UsageError(format!(
@@ -101,7 +101,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         write_summary(&dir.join("summary.json"), &out.summary)?;
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&out.summary)?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&out.summary).map_err(anyhow::Error::from)?
+        );
     } else {
         print!("{}", headline(&out.summary));
         println!();

@@ -53,20 +53,9 @@ pub struct Args {
 /// Set by Ctrl-C (or SIGTERM, SIGHUP): no new case starts.
 static CANCEL: AtomicBool = AtomicBool::new(false);
 
-/// The sweep was stopped before every case ran (exit status 130, as for
-/// SIGINT).
-#[derive(Debug, thiserror::Error)]
-#[error("stopped: {pending} of {total} cases did not run; continue with --resume")]
-pub struct Interrupted {
-    /// Cases not run.
-    pub pending: usize,
-    /// Cases in the shard.
-    pub total: usize,
-}
-
 /// The runner behind `--runner`: the solver, or a test double (only in a
 /// build with the `fake-runner` feature, which the CLI's tests enable).
-fn runner(name: Option<&str>) -> anyhow::Result<Box<dyn CaseRunner>> {
+fn runner(name: Option<&str>) -> super::CliResult<Box<dyn CaseRunner>> {
     let Some(spec) = name else {
         return Ok(Box::new(SolverRunner::default()));
     };
@@ -130,7 +119,7 @@ impl SweepObserver for Progress {
 }
 
 /// Runs `sweep`.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args) -> super::CliResult {
     let grid = Grid::from_file(&args.grid)?;
     let runner = runner(args.runner.as_deref())?;
     let shard = args.shard.unwrap_or(Shard::ALL);
@@ -183,7 +172,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         out.join(sweep::file_names::RESULTS_CSV).display()
     );
     if report.state == SweepState::Stopped {
-        return Err(Interrupted {
+        return Err(sweep::SweepError::Interrupted {
             pending: c.pending,
             total: c.in_shard,
         }
@@ -220,11 +209,11 @@ fn short_number(text: &str) -> String {
 fn table<'a>(
     report: &'a SweepReport,
     axes: impl Iterator<Item = &'a str>,
-) -> anyhow::Result<String> {
+) -> super::CliResult<String> {
     let path = report.out_dir.join(sweep::file_names::RESULTS_CSV);
     let mut rd = csv::Reader::from_path(&path)
         .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", path.display()))?;
-    let header = rd.headers()?.clone();
+    let header = rd.headers().map_err(anyhow::Error::from)?.clone();
     let mut wanted: Vec<&str> = vec!["case_id"];
     wanted.extend(axes);
     wanted.extend(report.headline_columns.iter().map(String::as_str));
@@ -239,7 +228,7 @@ fn table<'a>(
     let mut rows: Vec<Vec<String>> = vec![idx.iter().map(|&i| header[i].to_string()).collect()];
     let mut more = 0usize;
     for rec in rd.records() {
-        let rec = rec?;
+        let rec = rec.map_err(anyhow::Error::from)?;
         if rows.len() > TABLE_ROWS {
             more += 1;
             continue;

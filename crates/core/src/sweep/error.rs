@@ -51,6 +51,15 @@ pub enum SweepError {
         /// The operating system's message.
         message: String,
     },
+    /// The sweep was stopped (Ctrl-C, SIGTERM) before every case ran; the
+    /// finished cases are kept and `--resume` continues.
+    #[error("stopped: {pending} of {total} cases did not run; continue with --resume")]
+    Interrupted {
+        /// Cases not run.
+        pending: usize,
+        /// Cases in the shard.
+        total: usize,
+    },
 }
 
 /// A grid point that the base case rejects; see [`SweepError::Point`].
