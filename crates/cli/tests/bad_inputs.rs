@@ -258,3 +258,43 @@ fn shipped_cases_print_the_modes_contract() {
         }
     }
 }
+
+#[test]
+fn a_case_has_a_bridge_or_a_rigid_track() {
+    // Issue 11 item 6: [rigid_track] replaces [bridge]; both, neither, a
+    // bad length, observation points on a rigid track and `modes` of one
+    // are input errors naming the key.
+    assert_input_error(
+        "check",
+        &format!("{}\n[rigid_track]\nlength_m = 100.0\n", good()),
+        &[
+            "rigid_track",
+            "either a [bridge] or a [rigid_track], not both",
+        ],
+    );
+    assert_input_error(
+        "check",
+        "title = \"nothing\"\n",
+        &["bridge", "[rigid_track]"],
+    );
+    let rigid = "[rigid_track]\nlength_m = 100.0\n";
+    assert_input_error(
+        "check",
+        &rigid.replace("100.0", "-5.0"),
+        &["rigid_track.length_m", "-5", "greater than 0"],
+    );
+    assert_input_error("modes", rigid, &["rigid_track", "no bridge model"]);
+    let vehicle = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../cases/vehicles/seed003_single_axle_13dof.toml");
+    let run_case = format!(
+        "{rigid}[train]\nvehicle_file = \"{}\"\nspeed_kmh = 60.0\n[output]\npoints = [{{ x_m = 5.0 }}]\n",
+        vehicle.display()
+    );
+    assert_input_error("run", &run_case, &["output.points", "rigid track"]);
+    // Without the points the same case runs.
+    let dir = tempfile::tempdir().unwrap();
+    let ok = run_case.replace("[output]\npoints = [{ x_m = 5.0 }]\n", "");
+    let (status, stdout, stderr) = run("check", &write(dir.path(), "ok.toml", &ok));
+    assert_eq!(status, 0, "{stderr}");
+    assert!(stdout.contains("rigid, 100 m"), "{stdout}");
+}

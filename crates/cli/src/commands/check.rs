@@ -27,6 +27,30 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// Validates a case, builds its bridge and prints the summary.
 pub fn check_case(file: &Path, json: bool) -> anyhow::Result<()> {
     let case = Case::from_file(file)?;
+    if let Some(r) = &case.spec().rigid_track {
+        if json {
+            println!(
+                "{}",
+                serde_json::json!({
+                    "title": case.spec().title,
+                    "input_hash": case.input_hash(),
+                    "model": null,
+                    "rigid_track": {"length_m": r.length_m},
+                })
+            );
+        } else {
+            println!("{}: valid case", file.display());
+            if !case.spec().title.is_empty() {
+                println!("  title        {}", case.spec().title);
+            }
+            println!("  input hash   {}", case.input_hash());
+            println!(
+                "  track        rigid, {} m judged (no bridge model)",
+                r.length_m
+            );
+        }
+        return Ok(());
+    }
     let bridge = bridge(&case)?;
     let s = ModelSummary::of(&bridge);
     if json {

@@ -51,7 +51,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let p = monorail_vbi_core::simulate::prepare::Prepared::new(&case)?;
         return write_and_report(&args.out, &p.profiles, "the run's window");
     }
-    let (x0_default, x1_default) = irregularity::preview_range_m(spec.bridge.total_length_m());
+    let (x0_default, x1_default) = irregularity::preview_range_m(spec.track_length_m());
     let x0 = args.x_start_m.unwrap_or(x0_default);
     let length = args.length_m.unwrap_or(x1_default - x0_default);
     let dx = args

@@ -151,66 +151,71 @@ pub fn headline(s: &Summary) -> String {
         "{} cars at {} km/h, {} model, {} modes, dt = {} s, {} steps ({:.2} s)\n\n",
         s.cars_count, s.speed_kmh, s.fidelity, s.n_modes, s.dt_s, s.n_steps, s.duration_s
     ));
-    t.push_str(&format!(
-        "deck accelerations a_z, a_y low-pass filtered at {:.1} Hz (raw peaks in summary.json)\n",
-        s.bridge_acceleration_cutoff_hz
-    ));
-    let mut points = vec![
-        [
-            "beam",
-            "point",
-            "x [m]",
-            "w_dyn [mm]",
-            "w_stat [mm]",
-            "v_dyn [mm]",
-            "a_z [m/s²]",
-            "a_y [m/s²]",
-            "impact",
-        ]
-        .map(str::to_string)
-        .to_vec(),
-    ];
-    // The deck accelerations judged against the limits: low-pass filtered
-    // (raw peaks are in summary.json).
-    for p in s.points.iter().filter(|p| p.point.ends_with("-mid")) {
-        points.push(vec![
-            p.beam.to_string(),
-            p.point.clone(),
-            format!("{:.2}", p.x_m),
-            format!("{:.3}", p.disp_vertical_max_abs_m * 1e3),
-            format!("{:.3}", p.static_disp_vertical_max_abs_m * 1e3),
-            format!("{:.3}", p.disp_lateral_max_abs_m * 1e3),
-            format!(
-                "{:.3}",
-                p.acc_vertical_filtered_max_abs_mps2
-                    .unwrap_or(p.acc_vertical_max_abs_mps2)
-            ),
-            format!(
-                "{:.3}",
-                p.acc_lateral_filtered_max_abs_mps2
-                    .unwrap_or(p.acc_lateral_max_abs_mps2)
-            ),
-            opt(p.impact_coefficient, 1.0, 3),
-        ]);
+    if s.track == "rigid" {
+        t.push_str("rigid track: no bridge, no bridge responses\n");
+    } else {
+        t.push_str(&format!(
+            "deck accelerations a_z, a_y low-pass filtered at {:.1} Hz (raw peaks in summary.json)\n",
+            s.bridge_acceleration_cutoff_hz
+        ));
+        let mut points = vec![
+            [
+                "beam",
+                "point",
+                "x [m]",
+                "w_dyn [mm]",
+                "w_stat [mm]",
+                "v_dyn [mm]",
+                "a_z [m/s²]",
+                "a_y [m/s²]",
+                "impact",
+            ]
+            .map(str::to_string)
+            .to_vec(),
+        ];
+        // The deck accelerations judged against the limits: low-pass filtered
+        // (raw peaks are in summary.json).
+        for p in s.points.iter().filter(|p| p.point.ends_with("-mid")) {
+            points.push(vec![
+                p.beam.to_string(),
+                p.point.clone(),
+                format!("{:.2}", p.x_m),
+                format!("{:.3}", p.disp_vertical_max_abs_m * 1e3),
+                format!("{:.3}", p.static_disp_vertical_max_abs_m * 1e3),
+                format!("{:.3}", p.disp_lateral_max_abs_m * 1e3),
+                format!(
+                    "{:.3}",
+                    p.acc_vertical_filtered_max_abs_mps2
+                        .unwrap_or(p.acc_vertical_max_abs_mps2)
+                ),
+                format!(
+                    "{:.3}",
+                    p.acc_lateral_filtered_max_abs_mps2
+                        .unwrap_or(p.acc_lateral_max_abs_mps2)
+                ),
+                opt(p.impact_coefficient, 1.0, 3),
+            ]);
+        }
+        t.push_str(
+            &fixed(&[
+                (L, 5),
+                (L, 8),
+                (R, 8),
+                (R, 11),
+                (R, 11),
+                (R, 11),
+                (R, 12),
+                (R, 12),
+                (R, 7),
+            ])
+            .render(&points),
+        );
     }
-    t.push_str(
-        &fixed(&[
-            (L, 5),
-            (L, 8),
-            (R, 8),
-            (R, 11),
-            (R, 11),
-            (R, 11),
-            (R, 12),
-            (R, 12),
-            (R, 7),
-        ])
-        .render(&points),
-    );
     t.push('\n');
     t.push_str(&match (s.car_window.x_start_m, s.car_window.x_end_m) {
         (Some(x0), Some(x1)) => format!(
-            "car indices over each car's time on the bridge (output.car_window = \"bridge\"): from its first tyre at x = {x0:.2} m to its last tyre off at x = {x1:.2} m\n"
+            "car indices over each car's time on the {} (output.car_window = \"bridge\"): from its first tyre at x = {x0:.2} m to its last tyre off at x = {x1:.2} m\n",
+            if s.track == "rigid" { "judged rigid track" } else { "bridge" }
         ),
         _ => "car indices over the whole record (output.car_window = \"record\")\n".to_string(),
     });

@@ -94,7 +94,15 @@ impl RunLog {
         let mut cars = Vec::new();
         let mut scene = None;
         let mut beam_shapes: Vec<Vec<Vec<[f64; 3]>>> = Vec::new();
-        let geom = &p.bridge.track_beams[p.section.beam];
+        // Where the cars ride in the scene: on the beam's running surface,
+        // or on a rigid track along y = 0 with its running surface at z = 0.
+        let (beam_y_m, beam_z_m) = match &p.bridge {
+            Some(b) => {
+                let g = &b.track_beams[p.section.beam];
+                (g.y_m, g.z_axis_m + g.running_surface_height_m)
+            }
+            None => (0.0, 0.0),
+        };
         if opts.level == LogLevel::Full {
             let layout = bridge_point_layout();
             for pt in &p.points {
@@ -163,9 +171,23 @@ impl RunLog {
                     cg_z_m,
                 });
             }
-            // Scene: every track beam as a line through its axis nodes.
+            // Scene: every track beam as a line through its axis nodes (a
+            // rigid track as one straight line at its running surface).
             let mut beams = Vec::new();
-            for (b, g) in p.bridge.track_beams.iter().enumerate() {
+            if p.bridge.is_none() {
+                let (x0, x1) = p.bridge_x_m;
+                beams.push(BeamGeometry {
+                    id: "0".into(),
+                    nodes_m: vec![[x0, 0.0, 0.0], [x1, 0.0, 0.0]],
+                    width_m: 2.0 * p.section.half_width_m,
+                });
+                beam_shapes.push(vec![Vec::new(), Vec::new()]);
+            }
+            let track_beams = p
+                .bridge
+                .iter()
+                .flat_map(|m| m.track_beams.iter().map(move |g| (m, g)));
+            for (b, (bridge, g)) in track_beams.enumerate() {
                 let nodes: Vec<usize> = g
                     .spans
                     .iter()
@@ -174,7 +196,7 @@ impl RunLog {
                 let xyz: Vec<[f64; 3]> = nodes
                     .iter()
                     .map(|&n| {
-                        let v = p.bridge.model.nodes[n];
+                        let v = bridge.model.nodes[n];
                         [v.x, v.y, v.z]
                     })
                     .collect();
@@ -229,8 +251,8 @@ impl RunLog {
             beam_shapes,
             beam_disp,
             values: Vec::with_capacity(64),
-            beam_y_m: geom.y_m,
-            beam_z_m: geom.z_axis_m + geom.running_surface_height_m,
+            beam_y_m,
+            beam_z_m,
             last_t_ns: 0,
         })
     }

@@ -92,8 +92,10 @@ const CAR_FIELDS: [&str; 9] = [
 
 fn shape(case: &Case) -> (usize, usize, usize) {
     let spec = case.spec();
-    let beams = spec.bridge.track_beams;
-    let spans = spec.bridge.spans_m.len();
+    let (beams, spans) = spec
+        .bridge
+        .as_ref()
+        .map_or((0, 0), |b| (b.track_beams, b.spans_m.len()));
     let cars = spec.train.as_ref().map(|t| t.cars as usize).unwrap_or(0);
     (beams, spans, cars)
 }

@@ -31,6 +31,7 @@ pub mod materials;
 pub mod modal;
 pub mod output;
 pub mod overrides;
+pub mod rigid_track;
 pub mod sections;
 pub mod solver;
 pub mod suggest;
@@ -66,7 +67,12 @@ pub struct CaseSpec {
     #[serde(default)]
     pub sections: BTreeMap<String, sections::SectionSpec>,
     /// The bridge: spans, track beams, bearings, piers, cross-beams, mesh.
-    pub bridge: bridge::BridgeSpec,
+    /// A case has a bridge or a rigid track.
+    #[serde(default)]
+    pub bridge: Option<bridge::BridgeSpec>,
+    /// A rigid track instead of a bridge (vehicle-only runs).
+    #[serde(default)]
+    pub rigid_track: Option<rigid_track::RigidTrackSpec>,
     /// Modal reduction: modes to keep.
     #[serde(default)]
     pub modal: modal::ModalSpec,
@@ -98,6 +104,16 @@ fn default_schema_version() -> u32 {
 }
 
 impl CaseSpec {
+    /// Length of the judged track, m: the bridge's spans, or the rigid
+    /// track's `length_m`.
+    pub fn track_length_m(&self) -> f64 {
+        match (&self.bridge, &self.rigid_track) {
+            (Some(b), _) => b.total_length_m(),
+            (None, Some(r)) => r.length_m,
+            (None, None) => 0.0,
+        }
+    }
+
     /// Semantic checks that serde cannot express (ranges, references).
     pub fn validate(&self, v: &Validator<'_>) -> Result<(), CaseError> {
         v.check(
@@ -106,6 +122,24 @@ impl CaseSpec {
             self.schema_version,
             format!("this version of monorail-vbi reads schema_version = {SCHEMA_VERSION}"),
         )?;
+        match (&self.bridge, &self.rigid_track) {
+            (Some(_), Some(_)) => {
+                return Err(v.error(
+                    "rigid_track",
+                    "{…}",
+                    "a case has either a [bridge] or a [rigid_track], not both",
+                ));
+            }
+            (None, None) => {
+                return Err(CaseError::Type {
+                    file: v.file.to_string(),
+                    path: "bridge".into(),
+                    message: "this required table is missing: describe the bridge in [bridge], or give [rigid_track] (length_m) to run the cars on a rigid track".into(),
+                });
+            }
+            (None, Some(r)) => r.validate(v, "rigid_track")?,
+            (Some(_), None) => {}
+        }
         materials::validate(self, v)?;
         sections::validate(self, v)?;
         bridge::validate(self, v)?;

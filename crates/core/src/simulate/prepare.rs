@@ -7,6 +7,7 @@ use super::vehicles::{BeamSection, check_fit};
 use super::window::{self, SpeedLaw, Window, WindowError};
 use crate::Error;
 use crate::case::solver::Fidelity;
+use crate::case::vehicle::{TyreKind, VehicleSpec};
 use crate::case::{Case, CaseError, build};
 use crate::coupling::TrackModes;
 use crate::coupling::track::SpanNodes;
@@ -19,9 +20,9 @@ use crate::vehicle::Train;
 pub struct Prepared {
     /// The case.
     pub case: Case,
-    /// Bridge FE model.
-    pub bridge: BridgeModel,
-    /// Retained modes.
+    /// Bridge FE model (`None` on a `[rigid_track]`).
+    pub bridge: Option<BridgeModel>,
+    /// Retained modes (none on a rigid track).
     pub modal: ModalBasis,
     /// Mode shapes along the track beams.
     pub track: TrackModes,
@@ -37,7 +38,8 @@ pub struct Prepared {
     pub profiles: ProfileSet,
     /// Fidelity of the vehicle model.
     pub fidelity: Fidelity,
-    /// Extent of the bridge along the track, m.
+    /// Extent of the judged bridge (or rigid track section) along the
+    /// track, m: the car indices' window (`output.car_window`).
     pub bridge_x_m: (f64, f64),
     /// Notes for the user (soft events).
     pub warnings: Vec<String>,
@@ -61,12 +63,23 @@ pub fn default_dt_s(f_max_hz: f64) -> f64 {
     }
 }
 
-impl Prepared {
-    /// Builds everything from a validated case.
-    pub fn new(case: &Case) -> Result<Prepared, Error> {
+/// The structure the train runs on: the bridge's FE model, modes, mode
+/// shapes along the track beams and observation points, or a rigid track.
+struct Structure {
+    bridge: Option<BridgeModel>,
+    modal: ModalBasis,
+    track: TrackModes,
+    points: Vec<PointDef>,
+    /// Running surface and side faces of each track beam: (height above
+    /// the axis, half width), m.
+    beams: Vec<(f64, f64)>,
+}
+
+impl Structure {
+    /// The bridge of the case: FE model, modes, tables, points.
+    fn bridge(case: &Case, warnings: &mut Vec<String>) -> Result<Structure, Error> {
         let spec = case.spec();
         let v = case.validator();
-        let mut warnings = Vec::new();
         let bridge = build::bridge_model(spec, &v)?;
         let modal = build::modal_basis(&bridge, spec, &v)?;
         warnings.extend(modal.warnings.iter().cloned());
@@ -87,6 +100,81 @@ impl Prepared {
         let track = TrackModes::from_full_vectors(&beams, shapes.len(), |j| &shapes[j])
             .map_err(FeError::Build)?;
         let points = observation_points(&track, &spec.output, &v)?;
+        let beams = bridge
+            .track_beams
+            .iter()
+            .map(|g| (g.running_surface_height_m, g.half_width_m))
+            .collect();
+        Ok(Structure {
+            bridge: Some(bridge),
+            modal,
+            track,
+            points,
+            beams,
+        })
+    }
+
+    /// A rigid track of `length_m`: no modes, no observation points; the
+    /// side faces where the vehicle's side tyres are.
+    fn rigid(
+        case: &Case,
+        length_m: f64,
+        vehicle: Option<&VehicleSpec>,
+    ) -> Result<Structure, Error> {
+        let v = case.validator();
+        if !case.spec().output.points.is_empty() {
+            return Err(v
+                .error(
+                    "output.points",
+                    "[…]",
+                    "a rigid track has no observation points (it does not move)",
+                )
+                .into());
+        }
+        let half_width = vehicle
+            .and_then(|s| s.expanded_tyres().ok())
+            .into_iter()
+            .flatten()
+            .filter(|t| t.kind != TyreKind::Running)
+            .map(|t| t.contact_m[1].abs())
+            .fold(0.0, f64::max);
+        let track = TrackModes::rigid(length_m).map_err(FeError::Build)?;
+        Ok(Structure {
+            bridge: None,
+            modal: ModalBasis {
+                frequencies_hz: Vec::new(),
+                omega_rad_s: Vec::new(),
+                damping_ratios: Vec::new(),
+                rayleigh: None,
+                shapes: faer::Mat::zeros(0, 0),
+                modes: Vec::new(),
+                total_mass_kg: 0.0,
+                notes: Vec::new(),
+                warnings: Vec::new(),
+            },
+            track,
+            points: Vec::new(),
+            beams: vec![(0.0, half_width)],
+        })
+    }
+}
+
+impl Prepared {
+    /// Builds everything from a validated case.
+    pub fn new(case: &Case) -> Result<Prepared, Error> {
+        let spec = case.spec();
+        let v = case.validator();
+        let mut warnings = Vec::new();
+        let Structure {
+            bridge,
+            modal,
+            track,
+            points,
+            beams,
+        } = match &spec.rigid_track {
+            Some(r) => Structure::rigid(case, r.length_m, spec.vehicle.as_ref())?,
+            None => Structure::bridge(case, &mut warnings)?,
+        };
 
         let train_spec = spec.train.as_ref().ok_or_else(|| CaseError::Type {
             file: case.label().to_string(),
@@ -95,23 +183,30 @@ impl Prepared {
         })?;
         let train = build::train(train_spec, spec.vehicle.as_ref(), case.label())?;
         let beam = train_spec.track_beam;
-        let geom = bridge.track_beams.get(beam).ok_or_else(|| {
+        let &(running_surface_height_m, half_width_m) = beams.get(beam).ok_or_else(|| {
             v.error(
                 "train.track_beam",
                 beam,
                 format!(
-                    "the bridge has {} track beam(s) (0-based)",
-                    bridge.track_beams.len()
+                    "the {} has {} track beam(s) (0-based)",
+                    if bridge.is_some() {
+                        "bridge"
+                    } else {
+                        "rigid track"
+                    },
+                    beams.len()
                 ),
             )
         })?;
         let section = BeamSection {
             beam,
-            running_surface_height_m: geom.running_surface_height_m,
-            half_width_m: geom.half_width_m,
+            running_surface_height_m,
+            half_width_m,
         };
-        for car in &train.cars {
-            check_fit(&car.model, &section, &mut warnings);
+        if bridge.is_some() {
+            for car in &train.cars {
+                check_fit(&car.model, &section, &mut warnings);
+            }
         }
 
         // Tyre positions relative to the train front.

@@ -25,13 +25,17 @@ pub struct StaticReference {
 }
 
 /// Solves the standing train every `step_m` between its first and last
-/// position with a tyre on the bridge. The loads are the tyres' static
+/// position with a tyre on the bridge (nothing on a rigid track). The loads are the tyres' static
 /// forces from each car's equilibrium on a rigid track, distributed to the
 /// nodes by the transposed contact interpolation.
 pub fn static_reference(p: &Prepared, step_m: f64) -> Result<StaticReference, Error> {
-    let solver = StaticSolver::new(&p.bridge.model)?;
+    // A rigid track has no static deflection (and no observation points).
+    let Some(bridge) = &p.bridge else {
+        return Ok(StaticReference::default());
+    };
+    let solver = StaticSolver::new(&bridge.model)?;
     let mut ws = solver.workspace();
-    let n_full = p.bridge.model.nodes.len() * 6;
+    let n_full = bridge.model.nodes.len() * 6;
     // Every tyre: offset, section point, static force.
     let mut tyres = Vec::new();
     for car in &p.train.cars {

@@ -179,6 +179,9 @@ pub struct Summary {
     pub duration_s: f64,
     /// Cut-off of the bridge-acceleration low-pass filter, Hz.
     pub bridge_acceleration_cutoff_hz: f64,
+    /// What the train runs on: `"bridge"`, or `"rigid"` (`[rigid_track]`:
+    /// no bridge, no points, no bridge indices).
+    pub track: &'static str,
     /// How the car indices are windowed (per car in `cars[].window`).
     pub car_window: CarWindowRule,
     /// Observation points.
@@ -570,6 +573,11 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
         n_steps: r.n_steps,
         duration_s: duration,
         bridge_acceleration_cutoff_hz: cutoff,
+        track: if p.bridge.is_some() {
+            "bridge"
+        } else {
+            "rigid"
+        },
         car_window: CarWindowRule {
             kind: window_kind.name(),
             x_start_m: (window_kind == CarWindowKind::Bridge).then_some(p.bridge_x_m.0),

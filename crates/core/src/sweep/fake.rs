@@ -144,7 +144,7 @@ impl CaseRunner for FakeRunner {
         }
         let mut row = CaseRow::new();
         row.push(COLUMNS[0], spec.train.as_ref().map(|t| t.speed_m_per_s()));
-        row.push(COLUMNS[1], spec.bridge.spans_m.iter().sum::<f64>());
+        row.push(COLUMNS[1], spec.track_length_m());
         row.push(
             COLUMNS[2],
             get_path(case.tree(), "irregularity.seed").and_then(toml::Value::as_integer),

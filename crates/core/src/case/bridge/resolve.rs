@@ -13,7 +13,13 @@ use crate::fe::{
 /// the track-beam section (half-width, running surface, bearing offset)
 /// are taken here, and fail here when the section cannot give them.
 pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseError> {
-    let b = &spec.bridge;
+    let Some(b) = &spec.bridge else {
+        return Err(v.error(
+            "rigid_track",
+            "{…}",
+            "the case runs on a rigid track: it has no bridge model (no modes, no static reference)",
+        ));
+    };
     let tb = &b.track_beam_section;
     let track_beam = sections::resolve(spec, v, "bridge.track_beam_section", tb)?;
     let sec = track_beam.shape.properties();
@@ -152,7 +158,7 @@ pub fn explain(e: FeError, spec: &CaseSpec, v: &Validator<'_>) -> crate::Error {
         FeError::TooManyNodes { limit, .. } => v
             .error(
                 "bridge.element_length_m",
-                spec.bridge.element_length_m,
+                spec.bridge.as_ref().map_or(0.0, |b| b.element_length_m),
                 format!("is too small: the mesh would exceed {limit} nodes"),
             )
             .into(),

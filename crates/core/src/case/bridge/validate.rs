@@ -22,7 +22,9 @@ fn validate_restraint(
 
 /// Checks `[bridge]` (its section references against `[sections]`).
 pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
-    let b = &spec.bridge;
+    let Some(b) = &spec.bridge else {
+        return Ok(());
+    };
     let len = "a length in metres";
     v.check(
         !b.spans_m.is_empty(),

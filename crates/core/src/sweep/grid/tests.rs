@@ -62,7 +62,7 @@ fn product_in_written_order_last_axis_fastest() {
     let train = c.spec().train.as_ref().unwrap();
     assert_eq!(train.speed_kmh, 80.0);
     assert_eq!(train.passenger_load.name(), "overload");
-    assert_eq!(c.spec().bridge.spans_m, [24.0, 22.0]);
+    assert_eq!(c.spec().bridge.as_ref().unwrap().spans_m, [24.0, 22.0]);
     assert_eq!(c.spec().title, "base");
     // Header-style tables give the same axes in the same order.
     let h = d
@@ -137,7 +137,7 @@ fn ranges_with_step_and_count_and_monte_carlo_seeds() {
     // Seeds are integers, so the u64 key accepts them.
     let c = g.case(g.len() - 1).unwrap();
     assert_eq!(get_seed(&c), Some(50));
-    assert_eq!(c.spec().bridge.spans_m, [22.0, 30.0]);
+    assert_eq!(c.spec().bridge.as_ref().unwrap().spans_m, [22.0, 30.0]);
 }
 
 #[test]

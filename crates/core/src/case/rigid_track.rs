@@ -1,0 +1,29 @@
+//! `[rigid_track]`: the train on a rigid track over its irregularity
+//! profile, without a bridge — for studies of the car alone (seed 004).
+//! It replaces `[bridge]`; the car indices are judged over the time each
+//! car is on the track section from x = 0 to `length_m` (the same window
+//! as on a bridge, `output.car_window`).
+
+use super::{CaseError, Validator};
+use serde::Deserialize;
+
+/// A rigid, straight track section.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RigidTrackSpec {
+    /// Length of the judged section, m (x = 0 … `length_m`); the run starts
+    /// `solver.approach_m` before it and ends `solver.tail_s` after the
+    /// last tyre has passed its end, on the same rigid track.
+    pub length_m: f64,
+}
+
+impl RigidTrackSpec {
+    /// Range checks below `path`.
+    pub fn validate(&self, v: &Validator<'_>, path: &str) -> Result<(), CaseError> {
+        v.positive(
+            &format!("{path}.length_m"),
+            self.length_m,
+            "a length in metres",
+        )
+    }
+}
