@@ -115,11 +115,11 @@ impl SprungMass {
         patch: 0.2,
     };
 
-    /// Steady-state body acceleration at time t with the tyres at track
-    /// position x: with K = 2k, C = 2c, ω = 2πv/λ, base excitation through
-    /// spring and damper, z = Im[H s A e^{i 2πx/λ}], H = (K + iωC)/(K − mω²
-    /// + iωC), and s = sin(πL_p/λ)/(πL_p/λ), the mean of the sinusoid over
-    /// the contact patch L_p; a = −ω² z.
+    /// Steady-state body acceleration with the tyres at track position x:
+    /// with K = 2k, C = 2c, ω = 2πv/λ, base excitation through spring and
+    /// damper, z = Im[H s A e^{i 2πx/λ}] with H = (K + iωC)/(K − mω² + iωC)
+    /// and s = sin(πL_p/λ)/(πL_p/λ), the mean of the sinusoid over the
+    /// contact patch L_p; a = −ω² z.
     fn acceleration(&self, x: f64) -> f64 {
         let (kk, cc) = (2.0 * self.k, 2.0 * self.c);
         let w = 2.0 * PI * self.v / self.wavelength;
