@@ -195,3 +195,18 @@ def test_the_gil_test_detects_a_held_gil():
     ticks, seconds = ticks_during(lambda: sorted(data))
     assert seconds > 0.05
     assert ticks < 10
+
+
+def test_a_rigid_track_case_runs_as_the_cli_runs_it(cli, tmp_path):
+    # Issue 11 item 6 through the Python shell: the shipped car-alone case
+    # (no bridge) gives the CLI's summary.json byte for byte, no points,
+    # and the car indices over the car's time on the 500 m section.
+    path = CASES / "seed004-car-alone.toml"
+    r = mv.run(mv.Case.from_toml(path))
+    assert r.summary_json == cli_run(cli, path, tmp_path)
+    s = json.loads(r.summary_json)
+    assert s["track"] == "rigid" and s["points"] == [] and r.points == []
+    assert s["car_window"] == {"kind": "bridge", "x_start_m": 0.0, "x_end_m": 500.0}
+    car = s["cars"][0]
+    assert car["window"]["kind"] == "bridge" and car["window"]["samples"] > 0
+    assert car["sperling_vertical"] > 0.5

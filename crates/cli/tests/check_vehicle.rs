@@ -71,43 +71,17 @@ fn bad_vehicle_exits_2_naming_file_key_value() {
     assert!(err.contains("greater than 0"), "{err}");
 }
 
-/// A one-car case on a single 10 m span (20 modes), the vehicle by
-/// absolute path: short enough for every shipped vehicle to run in a test.
+/// A one-car case on a single 10 m span (the core's minimal bridge, 6
+/// modes), the vehicle by absolute path: short enough for every shipped
+/// vehicle to run in a test.
 fn short_case(dir: &std::path::Path, vehicle_file: &std::path::Path) -> PathBuf {
+    let bridge = monorail_vbi_core::case::bridge::MINIMAL_BRIDGE_TOML.replace(
+        "spans_m = [22.0]",
+        "spans_m = [10.0]\nelement_length_m = 1.0",
+    );
     let text = format!(
-        r#"title = "short span for {name}"
-[materials.c60]
-youngs_modulus_pa = 3.6e10
-poisson_ratio = 0.2
-density_kg_per_m3 = 2600.0
-
-[sections.box]
-kind = "box"
-material = "c60"
-outer_width_m = 0.85
-outer_height_m = 1.5
-web_thickness_m = 0.2
-top_flange_thickness_m = 0.25
-bottom_flange_thickness_m = 0.25
-
-[bridge]
-spans_m = [10.0]
-track_beam_section = "box"
-element_length_m = 1.0
-
-[modal]
-n_modes = 6
-
-[train]
-vehicle_file = "{file}"
-speed_kmh = 60.0
-
-[solver]
-approach_m = 2.0
-tail_s = 0.1
-"#,
-        name = vehicle_file.file_name().unwrap().to_string_lossy(),
-        file = vehicle_file.display()
+        "title = \"short span\"\n{bridge}\n[modal]\nn_modes = 6\n\n[train]\nvehicle_file = \"{}\"\nspeed_kmh = 60.0\n\n[solver]\napproach_m = 2.0\ntail_s = 0.1\n",
+        vehicle_file.display()
     );
     let p = dir.join("case.toml");
     std::fs::write(&p, text).unwrap();

@@ -27,48 +27,37 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// Validates a case, builds its bridge and prints the summary.
 pub fn check_case(file: &Path, json: bool) -> anyhow::Result<()> {
     let case = Case::from_file(file)?;
-    if let Some(r) = &case.spec().rigid_track {
-        if json {
-            println!(
-                "{}",
-                serde_json::json!({
-                    "title": case.spec().title,
-                    "input_hash": case.input_hash(),
-                    "model": null,
-                    "rigid_track": {"length_m": r.length_m},
-                })
-            );
-        } else {
-            println!("{}: valid case", file.display());
-            if !case.spec().title.is_empty() {
-                println!("  title        {}", case.spec().title);
-            }
-            println!("  input hash   {}", case.input_hash());
-            println!(
-                "  track        rigid, {} m judged (no bridge model)",
+    // What the case runs on: the bridge's model summary, or a rigid track.
+    let (model, text) = match &case.spec().rigid_track {
+        Some(r) => (
+            serde_json::Value::Null,
+            format!(
+                "  track        rigid, {} m judged (no bridge model)\n",
                 r.length_m
-            );
+            ),
+        ),
+        None => {
+            let s = ModelSummary::of(&bridge(&case)?);
+            (s.to_json(), summary_text(&s))
         }
-        return Ok(());
-    }
-    let bridge = bridge(&case)?;
-    let s = ModelSummary::of(&bridge);
+    };
     if json {
-        println!(
-            "{}",
-            serde_json::json!({
-                "title": case.spec().title,
-                "input_hash": case.input_hash(),
-                "model": s.to_json(),
-            })
-        );
+        let mut out = serde_json::json!({
+            "title": case.spec().title,
+            "input_hash": case.input_hash(),
+            "model": model,
+        });
+        if let Some(r) = &case.spec().rigid_track {
+            out["rigid_track"] = serde_json::json!({"length_m": r.length_m});
+        }
+        println!("{out}");
     } else {
         println!("{}: valid case", file.display());
         if !case.spec().title.is_empty() {
             println!("  title        {}", case.spec().title);
         }
         println!("  input hash   {}", case.input_hash());
-        print!("{}", summary_text(&s));
+        print!("{text}");
     }
     Ok(())
 }
