@@ -72,17 +72,31 @@ def test_inputs_other_than_float64_arrays_are_converted():
 
 
 def test_indices_of_recorded_histories_equal_the_summary(short_case):
-    # The engine judges the body-centre acceleration with the same functions.
-    r = mv.run(short_case)
+    # The engine judges the body-centre acceleration with the same functions:
+    # over the whole record with output.car_window = "record", ...
+    r = mv.run(short_case.with_overrides({"output.car_window": "record"}))
     car = r.car("car0")
     fs = 1.0 / r.sample_dt_s
     s = r.indices["cars"][0]
+    assert s["window"]["kind"] == "record" and s["window"]["samples"] == len(r.time_s)
     az = car.body_acc_vertical_mps2[:, 0]
     ay = car.body_acc_lateral_mps2[:, 0]
     assert mv.sperling(az, fs, "vertical").w == s["sperling_vertical"]
     assert mv.sperling(ay, fs, "lateral").w == s["sperling_lateral"]
     assert mv.iso2631(az, fs, "Wk").a_w_mps2 == s["iso2631_vertical_weighted_rms_mps2"]
     assert mv.iso2631(ay, fs, "Wd").a_w_mps2 == s["iso2631_lateral_weighted_rms_mps2"]
+    # ... and, by default, over the samples while the car is on the bridge
+    # (Sperling and maxima of the slice; the ISO weighting runs over the
+    # whole record, so its a_w is not that of the slice alone).
+    b = mv.run(short_case)
+    sb = b.indices["cars"][0]
+    w = sb["window"]
+    on = (b.time_s >= w["t_start_s"]) & (b.time_s <= w["t_end_s"])
+    assert w["kind"] == "bridge" and 0 < on.sum() == w["samples"] < len(b.time_s)
+    bz = b.car("car0").body_acc_vertical_mps2[on, 0]
+    assert mv.sperling(bz, fs, "vertical").w == sb["sperling_vertical"]
+    assert np.abs(bz).max() == sb["body_acc_vertical_max_abs_mps2"]
+    assert sb["sperling_vertical"] != s["sperling_vertical"]
 
 
 @pytest.mark.parametrize(

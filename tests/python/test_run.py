@@ -109,8 +109,12 @@ def test_arrays_have_the_documented_shapes_and_dtypes(short_result):
     assert len(car.dof_names) == 13  # seed 003: 13-DOF single-axle car
     assert car.body_point_names[0] == "centre"
     cs = r.indices["cars"][0]
-    assert cs["body_acc_vertical_max_abs_mps2"] == np.abs(car.body_acc_vertical_mps2[:, 0]).max()
-    assert cs["tyre_force_min_n"] == car.tyre_force_n.min()
+    # Car values over the car's window (output.car_window, default: on the bridge).
+    w = cs["window"]
+    on = (r.time_s >= w["t_start_s"]) & (r.time_s <= w["t_end_s"])
+    assert on.sum() == w["samples"]
+    assert cs["body_acc_vertical_max_abs_mps2"] == np.abs(car.body_acc_vertical_mps2[on, 0]).max()
+    assert cs["tyre_force_min_n"] == car.tyre_force_n[on].min()
     np.testing.assert_array_equal(car.dof("body.z"), car.dof_disp[:, car.dof_names.index("body.z")])
     # Statics: positions x points.
     st = r.statics
