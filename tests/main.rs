@@ -19,4 +19,5 @@ mod indices;
 mod irregularity;
 mod mcap_samples;
 mod modal_shipped_cases;
+mod rigid_track_runs;
 mod vehicle;

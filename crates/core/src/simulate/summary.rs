@@ -156,9 +156,9 @@ pub struct CarWindowRule {
 /// not judged.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StructureSummary {
-    /// Number of judged spans (`bridge.spans_m`).
+    /// Number of judged spans (`bridge.spans_m`; 0 on a rigid track).
     pub judged_spans: usize,
-    /// Extent of the judged spans along the track, m.
+    /// Extent of the judged spans (or the rigid track) along the track, m.
     pub judged_x_m: [f64; 2],
     /// Modelled approach spans at each end.
     pub approach_spans_per_end: usize,
@@ -199,6 +199,9 @@ pub struct Summary {
     pub duration_s: f64,
     /// Cut-off of the bridge-acceleration low-pass filter, Hz.
     pub bridge_acceleration_cutoff_hz: f64,
+    /// What the train runs on: `"bridge"`, or `"rigid"` (`[rigid_track]`:
+    /// no bridge, no points, no bridge indices).
+    pub track: &'static str,
     /// How the car indices are windowed (per car in `cars[].window`).
     pub car_window: CarWindowRule,
     /// Judged and modelled spans.
@@ -596,19 +599,27 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
         n_steps: r.n_steps,
         duration_s: duration,
         bridge_acceleration_cutoff_hz: cutoff,
+        track: if p.bridge.is_some() {
+            "bridge"
+        } else {
+            "rigid"
+        },
         car_window: CarWindowRule {
             kind: window_kind.name(),
             x_start_m: (window_kind == CarWindowKind::Bridge).then_some(p.bridge_x_m.0),
             x_end_m: (window_kind == CarWindowKind::Bridge).then_some(p.bridge_x_m.1),
         },
         structure: StructureSummary {
-            judged_spans: spec.bridge.spans_m.len(),
+            judged_spans: spec.bridge.as_ref().map_or(0, |b| b.spans_m.len()),
             judged_x_m: [p.bridge_x_m.0, p.bridge_x_m.1],
-            approach_spans_per_end: spec.bridge.approach_spans_per_end(),
+            approach_spans_per_end: spec
+                .bridge
+                .as_ref()
+                .map_or(0, |b| b.approach_spans_per_end()),
             approach_outer_support: spec
                 .bridge
-                .approach
                 .as_ref()
+                .and_then(|b| b.approach.as_ref())
                 .filter(|a| a.spans_per_end > 0)
                 .map(|a| match a.outer_support {
                     crate::fe::SupportKind::Abutment => "abutment",
