@@ -92,3 +92,28 @@ impl From<crate::irregularity::IrregularityError> for Error {
 
 /// Result with the core [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exit_status_is_2_for_input_130_for_a_stop_and_1_otherwise() {
+        let case = Error::from(CaseError::invalid("c.toml", "train.speed_kmh", -1, "> 0"));
+        assert_eq!(case.exit_status().code(), 2);
+        let out_dir = Error::from(SweepError::OutDir {
+            path: "out".into(),
+            reason: "already holds a sweep".into(),
+        });
+        assert_eq!(out_dir.exit_status().code(), 2);
+        let stopped = Error::from(SweepError::Interrupted {
+            pending: 3,
+            total: 12,
+        });
+        assert_eq!(stopped.exit_status(), ExitStatus::Interrupted);
+        assert_eq!(stopped.exit_status().code(), 130);
+        let diverged = Error::from(crate::integrate::SimError::Singular { t_s: 0.5 });
+        assert_eq!(diverged.exit_status().code(), 1);
+        assert!(case.is_input_error() && !stopped.is_input_error());
+    }
+}
