@@ -143,7 +143,12 @@ def sperling(acc: npt.NDArray[np.float64], fs_hz: float, direction_name: str) ->
     """Sperling index as JSON (see ``monorail_vbi.sperling``)."""
     ...
 
-def iso2631(acc: npt.NDArray[np.float64], fs_hz: float, weighting_name: str) -> str:
+def iso2631(
+    acc: npt.NDArray[np.float64],
+    fs_hz: float,
+    weighting_name: str,
+    window: Optional[Tuple[int, int]] = None,
+) -> str:
     """ISO 2631-1 evaluation as JSON (see ``monorail_vbi.iso2631``)."""
     ...
 

@@ -163,7 +163,7 @@ def sperling(acc_mps2, fs_hz: float, direction: str = "vertical") -> SperlingInd
     return SperlingIndex(**json.loads(_native.sperling(_record(acc_mps2), float(fs_hz), direction)))
 
 
-def iso2631(acc_mps2, fs_hz: float, weighting: str = "Wk") -> Iso2631Result:
+def iso2631(acc_mps2, fs_hz: float, weighting: str = "Wk", window: Optional[slice] = None) -> Iso2631Result:
     """ISO 2631-1 frequency-weighted r.m.s. acceleration and the related
     values (crest factor, VDV, MTVV) of an acceleration record.
 
@@ -180,14 +180,27 @@ def iso2631(acc_mps2, fs_hz: float, weighting: str = "Wk") -> Iso2631Result:
     weighting : {"Wk", "Wd"}
         ``Wk`` for vertical, ``Wd`` for horizontal acceleration (comfort of
         seated or standing persons, ISO 2631-1 Table 1).
+    window : slice, optional
+        Samples to judge (``Car.window``: the car on the bridge). The whole
+        record is weighted, from rest at its first sample, and the
+        statistics are taken over the window, as the engine does: weighting
+        the window alone would add the 0.56 s transient of the band-limiting
+        high-pass at its start.
 
     Raises
     ------
     ValueError
         The record is empty, holds a NaN or infinity, the rate is not
-        positive, or ``weighting`` is unknown.
+        positive, ``weighting`` is unknown, or ``window`` is empty, has a
+        step or lies outside the record.
     """
-    return Iso2631Result(**json.loads(_native.iso2631(_record(acc_mps2), float(fs_hz), weighting)))
+    acc = _record(acc_mps2)
+    if window is None:
+        return Iso2631Result(**json.loads(_native.iso2631(acc, float(fs_hz), weighting)))
+    start, stop, step = window.indices(len(acc))
+    if step != 1:
+        raise ValueError(f"window {window}: expected a slice without a step")
+    return Iso2631Result(**json.loads(_native.iso2631(acc, float(fs_hz), weighting, (start, stop))))
 
 
 def comfort_csv(path, direction: str = "vertical") -> ComfortCsv:

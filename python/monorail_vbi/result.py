@@ -107,6 +107,13 @@ class Car:
     lateral_modelled : bool
         False for the sprung-mass model, which has no lateral motion (its
         lateral body accelerations are zero).
+    window : slice
+        The samples the car's indices in ``summary.json`` are judged over
+        (``output.car_window``, docs/outputs.md): with ``"bridge"`` (the
+        default) the samples while a tyre of the car is on the bridge; with
+        ``"record"`` the whole record. ``np.abs(a[car.window]).max()`` is the
+        summary's maximum; ``sperling(a[car.window], …)`` and
+        ``iso2631(a, …, window=car.window)`` are its comfort indices.
     """
 
     name: str
@@ -119,6 +126,7 @@ class Car:
     tyre_names: List[str]
     tyre_force_n: np.ndarray = field(repr=False)
     lateral_modelled: bool
+    window: slice
 
     def dof(self, name: str) -> np.ndarray:
         """Displacement history of DOF ``name`` (a column view)."""
@@ -127,6 +135,17 @@ class Car:
     def tyre_force(self, name: str) -> np.ndarray:
         """Contact-force history of tyre ``name``, N (a column view)."""
         return self.tyre_force_n[:, _index(self.tyre_names, name, "tyre", self.name)]
+
+
+def _window(w: Optional[Dict[str, Any]], time_s: np.ndarray) -> slice:
+    """The samples of a ``summary.json`` car window (its first time is one
+    of the record's times, so the search is exact)."""
+    if w is None:
+        return slice(0, len(time_s))
+    if w["samples"] == 0 or w["t_start_s"] is None:
+        return slice(0, 0)
+    start = int(np.searchsorted(time_s, w["t_start_s"]))
+    return slice(start, start + int(w["samples"]))
 
 
 def _index(names: List[str], name: str, what: str, owner: str) -> int:
@@ -185,7 +204,8 @@ class Result:
         self.fidelity: str = native["fidelity"]
         self.warnings: List[str] = list(native["warnings"])
         self.points: List[Point] = [Point(**p) for p in native["points"]]
-        self.cars: List[Car] = [Car(**c) for c in native["cars"]]
+        judged = {c["car"]: c.get("window") for c in self.indices.get("cars", [])}
+        self.cars: List[Car] = [Car(**c, window=_window(judged.get(c["name"]), self.time_s)) for c in native["cars"]]
         self.statics: Dict[str, np.ndarray] = dict(native["statics"])
         self._series: Optional[Dict[str, np.ndarray]] = None
 

@@ -71,32 +71,41 @@ def test_inputs_other_than_float64_arrays_are_converted():
     assert r32.a_w_mps2 == pytest.approx(mv.iso2631(x, 200.0, "Wk").a_w_mps2, rel=1e-6)
 
 
-def test_indices_of_recorded_histories_equal_the_summary(short_case):
-    # The engine judges the body-centre acceleration with the same functions:
-    # over the whole record with output.car_window = "record", ...
-    r = mv.run(short_case.with_overrides({"output.car_window": "record"}))
+@pytest.mark.parametrize("car_window", ["bridge", "record"])
+def test_indices_of_recorded_histories_equal_the_summary(short_case, car_window):
+    # The engine judges the body-centre acceleration with the same functions,
+    # over the car's window (docs/outputs.md): Sperling of the window's
+    # samples, ISO 2631 of the whole weighted record taken over the window.
+    r = mv.run(short_case.with_overrides({"output.car_window": car_window}))
     car = r.car("car0")
     fs = 1.0 / r.sample_dt_s
     s = r.indices["cars"][0]
-    assert s["window"]["kind"] == "record" and s["window"]["samples"] == len(r.time_s)
+    w = car.window
+    n = len(r.time_s)
+    assert (w.start, w.stop) == (0, n) if car_window == "record" else 0 < w.start < w.stop < n
     az = car.body_acc_vertical_mps2[:, 0]
     ay = car.body_acc_lateral_mps2[:, 0]
-    assert mv.sperling(az, fs, "vertical").w == s["sperling_vertical"]
-    assert mv.sperling(ay, fs, "lateral").w == s["sperling_lateral"]
-    assert mv.iso2631(az, fs, "Wk").a_w_mps2 == s["iso2631_vertical_weighted_rms_mps2"]
-    assert mv.iso2631(ay, fs, "Wd").a_w_mps2 == s["iso2631_lateral_weighted_rms_mps2"]
-    # ... and, by default, over the samples while the car is on the bridge
-    # (Sperling and maxima of the slice; the ISO weighting runs over the
-    # whole record, so its a_w is not that of the slice alone).
-    b = mv.run(short_case)
-    sb = b.indices["cars"][0]
-    w = sb["window"]
-    on = (b.time_s >= w["t_start_s"]) & (b.time_s <= w["t_end_s"])
-    assert w["kind"] == "bridge" and 0 < on.sum() == w["samples"] < len(b.time_s)
-    bz = b.car("car0").body_acc_vertical_mps2[on, 0]
-    assert mv.sperling(bz, fs, "vertical").w == sb["sperling_vertical"]
-    assert np.abs(bz).max() == sb["body_acc_vertical_max_abs_mps2"]
-    assert sb["sperling_vertical"] != s["sperling_vertical"]
+    assert mv.sperling(az[w], fs, "vertical").w == s["sperling_vertical"]
+    assert mv.sperling(ay[w], fs, "lateral").w == s["sperling_lateral"]
+    assert mv.iso2631(az, fs, "Wk", window=w).a_w_mps2 == s["iso2631_vertical_weighted_rms_mps2"]
+    assert mv.iso2631(ay, fs, "Wd", window=w).a_w_mps2 == s["iso2631_lateral_weighted_rms_mps2"]
+    assert mv.iso2631(az, fs, "Wk", window=w).vdv_m_per_s1_75 == s["iso2631_vertical_vdv_m_per_s1_75"]
+
+
+def test_iso2631_window_weights_the_whole_record():
+    # A 2 Hz tone judged over its second half: the whole record is weighted,
+    # so the window's a_w is the steady-state value (that of the full record
+    # to 1 %: a 20 s record, 0.56 s filter transient), and a window of the
+    # whole record is the plain evaluation, exactly.
+    fs = 100.0
+    a = sine(0.5, 2.0, fs, 20.0)
+    full = mv.iso2631(a, fs, "Wk")
+    assert mv.iso2631(a, fs, "Wk", window=slice(None)).a_w_mps2 == full.a_w_mps2
+    half = mv.iso2631(a, fs, "Wk", window=slice(len(a) // 2, None))
+    assert abs(half.a_w_mps2 / full.a_w_mps2 - 1) < 0.01
+    for bad in (slice(5, 5), slice(0, None, 2), slice(len(a) + 10, len(a) + 20)):
+        with pytest.raises(ValueError, match="window"):
+            mv.iso2631(a, fs, "Wk", window=bad)
 
 
 @pytest.mark.parametrize(

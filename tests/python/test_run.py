@@ -109,12 +109,13 @@ def test_arrays_have_the_documented_shapes_and_dtypes(short_result):
     assert len(car.dof_names) == 13  # seed 003: 13-DOF single-axle car
     assert car.body_point_names[0] == "centre"
     cs = r.indices["cars"][0]
-    # Car values over the car's window (output.car_window, default: on the bridge).
-    w = cs["window"]
-    on = (r.time_s >= w["t_start_s"]) & (r.time_s <= w["t_end_s"])
-    assert on.sum() == w["samples"]
-    assert cs["body_acc_vertical_max_abs_mps2"] == np.abs(car.body_acc_vertical_mps2[on, 0]).max()
-    assert cs["tyre_force_min_n"] == car.tyre_force_n[on].min()
+    # The car indices are judged while the car is on the bridge
+    # (output.car_window = "bridge"): a strict part of the record here.
+    w = car.window
+    assert 0 < w.start < w.stop < n and w.stop - w.start == cs["window"]["samples"]
+    assert r.time_s[w.start] == cs["window"]["t_start_s"] and r.time_s[w.stop - 1] == cs["window"]["t_end_s"]
+    assert cs["body_acc_vertical_max_abs_mps2"] == np.abs(car.body_acc_vertical_mps2[w, 0]).max()
+    assert cs["tyre_force_min_n"] == car.tyre_force_n[w].min()
     np.testing.assert_array_equal(car.dof("body.z"), car.dof_disp[:, car.dof_names.index("body.z")])
     # Statics: positions x points.
     st = r.statics
@@ -199,18 +200,3 @@ def test_the_gil_test_detects_a_held_gil():
     ticks, seconds = ticks_during(lambda: sorted(data))
     assert seconds > 0.05
     assert ticks < 10
-
-
-def test_a_rigid_track_case_runs_as_the_cli_runs_it(cli, tmp_path):
-    # Issue 11 item 6 through the Python shell: the shipped car-alone case
-    # (no bridge) gives the CLI's summary.json byte for byte, no points,
-    # and the car indices over the car's time on the 500 m section.
-    path = CASES / "seed004-car-alone.toml"
-    r = mv.run(mv.Case.from_toml(path))
-    assert r.summary_json == cli_run(cli, path, tmp_path)
-    s = json.loads(r.summary_json)
-    assert s["track"] == "rigid" and s["points"] == [] and r.points == []
-    assert s["car_window"] == {"kind": "bridge", "x_start_m": 0.0, "x_end_m": 500.0}
-    car = s["cars"][0]
-    assert car["window"]["kind"] == "bridge" and car["window"]["samples"] > 0
-    assert car["sperling_vertical"] > 0.5

@@ -145,16 +145,30 @@ fn sperling(
     index_json(py, acc, |a| core::indices::sperling::sperling(a, fs_hz, d))
 }
 
-/// ISO 2631-1 evaluation of a record as JSON (see `monorail_vbi.iso2631`).
+/// ISO 2631-1 evaluation of a record as JSON (see `monorail_vbi.iso2631`);
+/// with `window = (start, stop)` the whole record is weighted and the
+/// statistics are taken over samples `start..stop`, as the engine judges a
+/// car over its window (`indices::iso2631::iso2631_window`).
 #[pyfunction]
+#[pyo3(signature = (acc, fs_hz, weighting_name, window=None))]
 fn iso2631(
     py: Python<'_>,
     acc: PyReadonlyArray1<'_, f64>,
     fs_hz: f64,
     weighting_name: &str,
+    window: Option<(usize, usize)>,
 ) -> PyResult<String> {
     let w = weighting(weighting_name)?;
-    index_json(py, acc, |a| core::indices::iso2631::iso2631(a, fs_hz, w))
+    let len = acc.len()?;
+    match window {
+        None => index_json(py, acc, |a| core::indices::iso2631::iso2631(a, fs_hz, w)),
+        Some((start, stop)) if start < stop && stop <= len => index_json(py, acc, |a| {
+            core::indices::iso2631::iso2631_window(a, start..stop, fs_hz, w)
+        }),
+        Some((start, stop)) => Err(PyValueError::new_err(format!(
+            "window {start}..{stop}: expected a non-empty range of samples inside 0..{len}"
+        ))),
+    }
 }
 
 /// Comfort indices of the acceleration columns of a CSV file as JSON (see
