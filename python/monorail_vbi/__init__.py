@@ -25,7 +25,7 @@ from typing import Any, Dict, Union
 
 from . import _monorail_vbi as _native
 from ._monorail_vbi import Case, CaseError, Grid, __version__
-from ._sweep import as_grid, sweep
+from ._sweep import as_grid, statistics, sweep
 from .indices import ComfortColumn, ComfortCsv, Iso2631Result, SperlingIndex, comfort_csv, iso2631, sperling
 from .result import POINT_QUANTITIES, Car, Point, Result
 
@@ -36,6 +36,7 @@ __all__ = [
     "Grid",
     "as_grid",
     "sweep",
+    "statistics",
     "modes",
     "run",
     "Result",

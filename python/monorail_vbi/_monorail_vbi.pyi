@@ -18,6 +18,7 @@ __all__ = [
     "Case",
     "Grid",
     "sweep_rows",
+    "sweep_statistics",
     "modes",
     "run",
     "write_run_log",
@@ -231,10 +232,21 @@ class Grid:
     def hash(self) -> str:
         """SHA-256 (hex) of the resolved grid (``grid_hash`` of the manifest)."""
         ...
+    @property
+    def statistics_over(self) -> list[str]:
+        """The sample axes of the Monte Carlo statistics (``statistics_over``;
+        by default ``irregularity.seed`` when it has several values)."""
+        ...
     def to_toml(self) -> str:
         """The grid text (for a dict, the text made from it)."""
         ...
     def __reduce__(self) -> Tuple[Any, Tuple[str, str, Path, Case]]: ...
+
+def sweep_statistics(grid: Grid, columns: list[str], rows_json: list[str]) -> str:
+    """Monte Carlo statistics of results rows (JSON objects) grouped over the
+    grid's sample axes, as JSON ``{"columns", "rows"}`` (see
+    ``monorail_vbi.statistics``)."""
+    ...
 
 def sweep_rows(
     grid: Grid, points: Optional[list[int]] = None, jobs: int = 0, progress: bool = False

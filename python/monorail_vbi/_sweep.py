@@ -15,8 +15,9 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 from ._monorail_vbi import Grid
 from ._monorail_vbi import sweep_rows as _sweep_rows
+from ._monorail_vbi import sweep_statistics as _sweep_statistics
 
-__all__ = ["Grid", "GridLike", "sweep", "as_grid", "rows_frame"]
+__all__ = ["Grid", "GridLike", "sweep", "statistics", "as_grid", "rows_frame"]
 
 #: What :func:`sweep` accepts as a grid.
 GridLike = Union[Grid, str, "os.PathLike[str]", Mapping[str, Any]]
@@ -123,3 +124,53 @@ def sweep(
     columns, rows = _decode(native)
     plain = [r for _, r in rows]
     return rows_frame(columns, plain) if as_frame else plain
+
+
+def statistics(grid_or_path: GridLike, rows: Any, as_frame: bool = False) -> Any:
+    """Monte Carlo statistics of a sweep's rows, per group of grid points
+    that share every axis value except the sample axes
+    (``Grid.statistics_over``: the grid's ``statistics_over``, by default
+    ``irregularity.seed`` when it has several values) — what the CLI
+    writes to ``stats.csv`` / ``stats.jsonl`` (``docs/sweeps.md``).
+
+    For every numeric column: ``<column>_mean``, ``_std`` (sample, n − 1),
+    ``_p05``, ``_p50``, ``_p95`` (linear interpolation between order
+    statistics, NumPy's default), ``_min``, ``_max`` over the cases with
+    status ``ok`` and a finite value; for a boolean column (``lift_off``)
+    ``<column>_fraction`` of true. Each group also gives ``n_cases``,
+    ``n_ok`` and ``n_failed``.
+
+    Parameters
+    ----------
+    grid_or_path : Grid, str, os.PathLike or dict
+        The grid the rows come from (:func:`as_grid`).
+    rows : list of dict or pandas.DataFrame
+        The rows of :func:`sweep` (or of ``results.jsonl``).
+    as_frame : bool
+        Return a pandas DataFrame instead of a list of dicts.
+
+    Returns
+    -------
+    list of dict or pandas.DataFrame
+        One row per group, groups in the order of their first case; a
+        statistic without samples (or the ``std`` of one) is ``None``.
+        Without sample axes, every grid point is its own group.
+    """
+    g = as_grid(grid_or_path)
+    if hasattr(rows, "to_dict") and hasattr(rows, "columns"):
+        columns = [str(c) for c in rows.columns]
+        records = rows.to_dict("records")
+    else:
+        records = list(rows)
+        columns = list(records[0].keys()) if records else []
+
+    def plain(v: Any) -> Any:
+        # A frame holds missing values as NaN, which JSON cannot carry.
+        if isinstance(v, float) and v != v:
+            return None
+        return v.item() if hasattr(v, "item") else v
+
+    texts = [json.dumps({k: plain(v) for k, v in r.items()}) for r in records]
+    t = json.loads(_sweep_statistics(g, columns, texts))
+    out = [dict(zip(t["columns"], r)) for r in t["rows"]]
+    return rows_frame(t["columns"], out) if as_frame else out

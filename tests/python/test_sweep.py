@@ -149,3 +149,27 @@ def test_ctrl_c_stops_the_sweep_cleanly(short_case):
     assert stopped < bound, (stopped, per_case, n)
     # The module is usable afterwards.
     assert mv.sweep({"base_case": base, "axes": {"irregularity.seed": [0]}}, jobs=1, progress=False) == one
+
+
+def test_statistics_equal_the_cli_stats_jsonl_and_numpy(cli, tmp_path, rows_jobs1):
+    # The grid's seed axis is its sample axis: one group per speed. The
+    # CLI's stats.jsonl is the reference (same core, exact); NumPy's mean,
+    # std(ddof=1) and quantile (method "linear") the independent one.
+    import numpy as np
+
+    cli_sweep(cli, SHORT_GRID, tmp_path / "out")
+    ref = [json.loads(line) for line in (tmp_path / "out" / "stats.jsonl").read_text().splitlines()]
+    assert mv.Grid.from_toml(SHORT_GRID).statistics_over == ["irregularity.seed"]
+    stats = mv.statistics(SHORT_GRID, rows_jobs1)
+    assert stats == ref and [list(s) for s in stats] == [list(r) for r in ref]
+    assert [s["train.speed_kmh"] for s in stats] == [40, 60, 80]
+    col = next(c for c in rows_jobs1[0] if c.endswith("sperling_vertical"))
+    for s in stats:
+        x = np.array([r[col] for r in rows_jobs1 if r["train.speed_kmh"] == s["train.speed_kmh"]])
+        assert s["n_cases"] == s["n_ok"] == len(x) == 2
+        assert s[f"{col}_mean"] == pytest.approx(x.mean(), rel=1e-15)
+        assert s[f"{col}_std"] == pytest.approx(x.std(ddof=1), rel=1e-12)
+        assert s[f"{col}_p95"] == pytest.approx(np.quantile(x, 0.95), rel=1e-15)
+    # A DataFrame of the rows gives the same statistics.
+    frame = mv.statistics(SHORT_GRID, mv.sweep(SHORT_GRID, jobs=1, progress=False, as_frame=True))
+    assert frame == stats

@@ -225,6 +225,13 @@ impl PyGrid {
         self.inner.hash()
     }
 
+    /// The sample axes of the Monte Carlo statistics (`statistics_over`;
+    /// by default `irregularity.seed` when it has several values).
+    #[getter]
+    fn statistics_over(&self) -> Vec<String> {
+        self.inner.statistics_over().to_vec()
+    }
+
     /// The grid text as given (for a dict, the text made from it).
     fn to_toml(&self) -> &str {
         self.inner.text()

@@ -6,7 +6,7 @@ use crate::grid::PyGrid;
 use monorail_vbi_core::app::solver_runner::SolverRunner;
 use monorail_vbi_core::sweep::progress::SweepProgress;
 use monorail_vbi_core::sweep::{self, SweepRows};
-use pyo3::exceptions::PyRuntimeError;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -98,4 +98,31 @@ pub fn sweep_rows<'py>(
     d.set_item("counts", c)?;
     d.set_item("warnings", PyList::new(py, &r.warnings)?)?;
     Ok(d)
+}
+
+/// The Monte Carlo statistics (`sweep::stats`) of results rows `rows_json`
+/// (JSON objects, e.g. `results.jsonl` lines) with header `columns`,
+/// grouped over the sample axes of `grid`: JSON `{"columns": [...], "rows":
+/// [[...], ...]}`. See `monorail_vbi.statistics`.
+#[pyfunction]
+pub fn sweep_statistics(
+    grid: PyRef<'_, PyGrid>,
+    columns: Vec<String>,
+    rows_json: Vec<String>,
+) -> PyResult<String> {
+    let g = &grid.inner;
+    let mut rows = Vec::with_capacity(rows_json.len());
+    for (k, text) in rows_json.iter().enumerate() {
+        let obj: serde_json::Map<String, serde_json::Value> = serde_json::from_str(text)
+            .map_err(|e| PyValueError::new_err(format!("row {k}: not a JSON object: {e}")))?;
+        rows.push(
+            columns
+                .iter()
+                .map(|c| obj.get(c).cloned().unwrap_or(serde_json::Value::Null))
+                .collect::<Vec<_>>(),
+        );
+    }
+    let axes: Vec<String> = g.axes().iter().map(|a| a.key.clone()).collect();
+    let t = sweep::stats::statistics(&columns, &axes, g.statistics_over(), &rows);
+    Ok(serde_json::json!({"columns": t.columns, "rows": t.rows}).to_string())
 }

@@ -171,6 +171,13 @@ pub fn run(args: Args) -> super::CliResult {
         },
         out.join(sweep::file_names::RESULTS_CSV).display()
     );
+    if !grid.statistics_over().is_empty() {
+        println!(
+            "Monte Carlo statistics over {} (mean, std, 5/50/95 %, min, max per point of the other axes) in {}",
+            grid.statistics_over().join(", "),
+            out.join(sweep::file_names::STATS_CSV).display()
+        );
+    }
     if report.state == SweepState::Stopped {
         return Err(sweep::SweepError::Interrupted {
             pending: c.pending,

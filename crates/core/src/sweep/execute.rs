@@ -6,7 +6,7 @@
 
 use super::drive::{build_pool, drive, run_timed, warn_unannounced};
 use super::error::SweepError;
-use super::file_names::{CASES_DIR, JOURNAL, LOCK, MANIFEST};
+use super::file_names::{CASES_DIR, JOURNAL, LOCK, MANIFEST, STATS_CSV, STATS_JSONL};
 use super::files::{self, remove_temporaries};
 use super::grid::Grid;
 use super::journal::{Entry, Journal, JournalReader, Outcome, Recovered};
@@ -14,8 +14,9 @@ use super::manifest::{LazySeq, Manifest, ManifestCase, ShardInfo, utc_timestamp}
 use super::options::{McapMode, SweepOptions};
 use super::plan::{Plan, plan, row_cells};
 use super::report::{CaseCounts, CaseDone, PlanSummary, SweepObserver, SweepReport, SweepState};
-use super::results::{ResultsWriter, toml_json};
+use super::results::{Cell, ResultsWriter, toml_json};
 use super::runner::{CaseRunner, McapRequest};
+use super::stats;
 use std::collections::{HashMap, HashSet};
 use std::io::Write;
 use std::path::PathBuf;
@@ -147,6 +148,8 @@ impl Context<'_> {
         let mut w = ResultsWriter::create(out, self.header.clone())?;
         let mut reader = JournalReader::open(&out.join(JOURNAL))?;
         let mut cells = Vec::with_capacity(self.header.len());
+        let over = self.grid.statistics_over();
+        let mut json_rows: Vec<Vec<serde_json::Value>> = Vec::new();
         for p in 0..self.in_shard {
             let k = self.index(p);
             let entry = st.offsets[p].map(|o| reader.read_at(o)).transpose()?;
@@ -161,8 +164,23 @@ impl Context<'_> {
                 &mut cells,
             );
             w.row(&cells)?;
+            if !over.is_empty() {
+                json_rows.push(cells.iter().map(|c| c.json.clone()).collect());
+            }
         }
-        w.commit()
+        w.commit()?;
+        if over.is_empty() {
+            return Ok(());
+        }
+        let axes: Vec<String> = self.grid.axes().iter().map(|a| a.key.clone()).collect();
+        let t = stats::statistics(&self.header, &axes, over, &json_rows);
+        let mut s = ResultsWriter::create_named(out, (STATS_CSV, STATS_JSONL), t.columns)?;
+        for row in &t.rows {
+            cells.clear();
+            cells.extend(row.iter().map(Cell::json));
+            s.row(&cells)?;
+        }
+        s.commit()
     }
 }
 

@@ -55,6 +55,10 @@ struct GridSpec {
     /// Groups of axes that vary together (default none).
     #[serde(default)]
     zip: Vec<Vec<String>>,
+    /// Sample axes of the Monte Carlo statistics (default
+    /// `["irregularity.seed"]` when that axis has several values).
+    #[serde(default)]
+    statistics_over: Option<Vec<String>>,
 }
 
 fn default_schema_version() -> u32 {
@@ -88,6 +92,8 @@ pub struct Grid {
     product: Product,
     len: usize,
     hash: String,
+    /// Sample axes of the statistics (`sweep::stats`), canonical keys.
+    statistics_over: Vec<String>,
 }
 
 impl Grid {
@@ -197,6 +203,7 @@ impl Grid {
         check_overlaps(&axes, &segments, &v)?;
 
         let groups = zip_groups(&spec.zip, &axes, &v)?;
+        let statistics_over = sample_axes(spec.statistics_over.as_deref(), &axes, &v)?;
         let sizes = groups.iter().map(|g| axes[g[0]].values.len()).collect();
         let (product, len) = Product::new(sizes)
             .filter(|(_, n)| *n <= MAX_CASES)
@@ -253,6 +260,7 @@ impl Grid {
             product,
             len,
             hash: String::new(),
+            statistics_over,
         };
         grid.hash = hash_table(&grid.resolved_table());
         Ok(grid)
@@ -508,6 +516,15 @@ impl Grid {
         Ok(rejected)
     }
 
+    /// The sample axes of the Monte Carlo statistics (`statistics_over`, by
+    /// default `irregularity.seed` when it has several values): the grid
+    /// points sharing every other axis value form one group of
+    /// `stats.csv` (`sweep::stats`). Empty: no statistics. They change no
+    /// case, so they are not part of the grid's hash.
+    pub fn statistics_over(&self) -> &[String] {
+        &self.statistics_over
+    }
+
     /// The resolved grid as a table (for the manifest and the hash).
     pub fn resolved_table(&self) -> toml::Table {
         let mut t = toml::Table::new();
@@ -681,6 +698,60 @@ fn check_overlaps(
 
 /// Groups of axis indices in expansion order: each zip group, every other
 /// axis alone, ordered by their first axis.
+/// The sample axes: `given` (each an axis of the grid, once) or the
+/// default, `irregularity.seed` when it is an axis with several values.
+fn sample_axes(
+    given: Option<&[String]>,
+    axes: &[Axis],
+    v: &Validator<'_>,
+) -> Result<Vec<String>, CaseError> {
+    const DEFAULT: &str = "irregularity.seed";
+    let Some(given) = given else {
+        return Ok(axes
+            .iter()
+            .filter(|a| a.key == DEFAULT && a.values.len() > 1)
+            .map(|a| a.key.clone())
+            .collect());
+    };
+    let keys: Vec<&str> = axes.iter().map(|a| a.key.as_str()).collect();
+    let mut out: Vec<String> = Vec::with_capacity(given.len());
+    for (j, name) in given.iter().enumerate() {
+        let path = format!("statistics_over[{j}]");
+        let key = keys[axis_named(name, &keys, &path, v)?].to_string();
+        if out.contains(&key) {
+            return Err(v.error(&path, format!("\"{name}\""), "is listed twice"));
+        }
+        out.push(key);
+    }
+    Ok(out)
+}
+
+/// The index of the axis `name` (any spelling of its key path) among
+/// `keys`, or an error at `path` with a "did you mean".
+fn axis_named(
+    name: &str,
+    keys: &[&str],
+    path: &str,
+    v: &Validator<'_>,
+) -> Result<usize, CaseError> {
+    let key = parse_path(name)
+        .map(|s| canonical(&s))
+        .unwrap_or_else(|_| name.to_string());
+    keys.iter().position(|k| *k == key).ok_or_else(|| {
+        let hint = closest(name, keys.iter().copied())
+            .map(|s| format!(" (did you mean \"{s}\"?)"))
+            .unwrap_or_default();
+        v.error(
+            path,
+            format!("\"{name}\""),
+            format!(
+                "is not an axis of this grid{hint}; axes: {}",
+                keys.join(", ")
+            ),
+        )
+    })
+}
+
 fn zip_groups(
     zip: &[Vec<String>],
     axes: &[Axis],
@@ -700,22 +771,8 @@ fn zip_groups(
         let mut members = Vec::with_capacity(names.len());
         for (j, name) in names.iter().enumerate() {
             let path = format!("{at}[{j}]");
-            let key = parse_path(name)
-                .map(|s| canonical(&s))
-                .unwrap_or_else(|_| name.clone());
-            let Some(a) = keys.iter().position(|k| *k == key) else {
-                let hint = closest(name, keys.iter().copied())
-                    .map(|s| format!(" (did you mean \"{s}\"?)"))
-                    .unwrap_or_default();
-                return Err(v.error(
-                    &path,
-                    format!("\"{name}\""),
-                    format!(
-                        "is not an axis of this grid{hint}; axes: {}",
-                        keys.join(", ")
-                    ),
-                ));
-            };
+            let a = axis_named(name, &keys, &path, v)?;
+            let key = keys[a];
             if let Some(other) = owner[a] {
                 return Err(v.error(
                     &path,

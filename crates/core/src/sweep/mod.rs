@@ -78,6 +78,7 @@ pub mod results;
 mod rows;
 pub mod runner;
 pub mod shard;
+pub mod stats;
 #[cfg(test)]
 mod testing;
 
@@ -127,6 +128,11 @@ pub mod file_names {
     pub const RESULTS_JSONL: &str = "results.jsonl";
     /// Tool version, grid, times, per-case input hash and status.
     pub const MANIFEST: &str = "manifest.json";
+    /// Monte Carlo statistics per group of the sample axes
+    /// (`sweep::stats`; only for a grid with sample axes).
+    pub const STATS_CSV: &str = "stats.csv";
+    /// The same statistics as JSON objects, one per line.
+    pub const STATS_JSONL: &str = "stats.jsonl";
     /// Append-only record of finished cases (completion order): the source
     /// of the results files and of `--resume`.
     pub const JOURNAL: &str = "journal.jsonl";

@@ -86,6 +86,20 @@ pub fn toml_json(v: &toml::Value) -> Value {
     }
 }
 
+/// A JSON value as a results cell (strings bare, numbers as in
+/// [`number_text`], `null` empty).
+pub fn json_text(v: &Value) -> String {
+    match v {
+        Value::Null => String::new(),
+        Value::String(s) => s.clone(),
+        Value::Number(n) => n.as_i64().map_or_else(
+            || n.as_f64().map_or_else(|| n.to_string(), number_text),
+            |i| i.to_string(),
+        ),
+        other => other.to_string(),
+    }
+}
+
 /// One cell of a results row, in both encodings.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Cell {
@@ -112,6 +126,13 @@ impl Cell {
         Cell {
             text: value_text(v),
             json: value_json(v),
+        }
+    }
+
+    pub(crate) fn json(v: &Value) -> Cell {
+        Cell {
+            text: json_text(v),
+            json: v.clone(),
         }
     }
 
@@ -151,6 +172,8 @@ pub(crate) fn json_line(json_keys: &[String], cells: &[Cell]) -> String {
 /// Writes both results files row by row, under temporary names renamed by
 /// [`ResultsWriter::commit`].
 pub(crate) struct ResultsWriter {
+    /// The CSV and JSON-lines file names (for errors).
+    names: (&'static str, &'static str),
     header: Vec<String>,
     /// The header names encoded as JSON strings, once.
     json_keys: Vec<String>,
@@ -166,10 +189,22 @@ fn csv_error(path: &Path, e: impl std::fmt::Display) -> SweepError {
 impl ResultsWriter {
     /// Starts `results.csv` and `results.jsonl` in `dir` with `header`.
     pub(crate) fn create(dir: &Path, header: Vec<String>) -> Result<ResultsWriter, SweepError> {
-        let csv = files::create(&dir.join(super::file_names::RESULTS_CSV))?;
-        let jsonl = files::create(&dir.join(super::file_names::RESULTS_JSONL))?;
+        use super::file_names::{RESULTS_CSV, RESULTS_JSONL};
+        Self::create_named(dir, (RESULTS_CSV, RESULTS_JSONL), header)
+    }
+
+    /// Starts a CSV and a JSON-lines file of the same rows, `names`, in
+    /// `dir` with `header`.
+    pub(crate) fn create_named(
+        dir: &Path,
+        names: (&'static str, &'static str),
+        header: Vec<String>,
+    ) -> Result<ResultsWriter, SweepError> {
+        let csv = files::create(&dir.join(names.0))?;
+        let jsonl = files::create(&dir.join(names.1))?;
         let json_keys = json_keys(&header);
         let mut w = ResultsWriter {
+            names,
             header,
             json_keys,
             csv,
@@ -188,13 +223,13 @@ impl ResultsWriter {
                 .buffer_capacity(1024)
                 .from_writer(&mut self.line);
             wtr.write_record(fields)
-                .map_err(|e| csv_error(Path::new(super::file_names::RESULTS_CSV), e))?;
+                .map_err(|e| csv_error(Path::new(self.names.0), e))?;
             wtr.flush()
-                .map_err(|e| csv_error(Path::new(super::file_names::RESULTS_CSV), e))?;
+                .map_err(|e| csv_error(Path::new(self.names.0), e))?;
         }
         self.csv
             .write_all(&self.line)
-            .map_err(|e| csv_error(Path::new(super::file_names::RESULTS_CSV), e))
+            .map_err(|e| csv_error(Path::new(self.names.0), e))
     }
 
     /// Writes one row (one cell per header column).
@@ -205,7 +240,7 @@ impl ResultsWriter {
         s.push('\n');
         self.jsonl
             .write_all(s.as_bytes())
-            .map_err(|e| csv_error(Path::new(super::file_names::RESULTS_JSONL), e))
+            .map_err(|e| csv_error(Path::new(self.names.1), e))
     }
 
     /// Renames both files onto their final names.

@@ -661,3 +661,112 @@ fn a_second_sweep_on_a_locked_directory_is_refused_with_the_holders_pid() {
     go(&g, &fake, &resume).unwrap();
     assert_eq!(read(&out.join(LOCK)).trim(), std::process::id().to_string());
 }
+
+/// A grid over the base case with AAR class 6 roughness.
+fn rough_grid(d: &Dir, body: &str) -> Result<Grid, SweepError> {
+    let base = format!(
+        "{}\n[irregularity]\nkind = \"aar\"\nclass = 6\nseed = 1\n",
+        crate::sweep::testing::base_toml()
+    );
+    std::fs::write(d.path().join("rough.toml"), base).unwrap();
+    let text = format!("base_case = \"rough.toml\"\n{body}");
+    let g = Grid::from_toml_str(&text, "grid.toml", d.path())?;
+    g.validate()?;
+    Ok(g)
+}
+
+#[test]
+fn a_seed_axis_gives_monte_carlo_statistics_per_point_of_the_other_axes() {
+    use crate::sweep::file_names::{STATS_CSV, STATS_JSONL};
+    let d = Dir::new();
+    let g = rough_grid(
+        &d,
+        "[axes]\ntrain.speed_kmh = [36, 72]\nirregularity.seed = { start = 1, count = 4 }\n",
+    )
+    .unwrap();
+    assert_eq!(g.statistics_over(), ["irregularity.seed"]);
+    let out = d.path().join("out");
+    go(
+        &g,
+        &FakeRunner::default(),
+        &options(&out, 2, McapMode::None),
+    )
+    .unwrap();
+    let rows: Vec<serde_json::Value> = read(&out.join(STATS_JSONL))
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(rows.len(), 2);
+    for (row, speed_kmh) in rows.iter().zip([36.0, 72.0]) {
+        assert_eq!(row["train.speed_kmh"].as_f64(), Some(speed_kmh));
+        assert_eq!(
+            (row["n_cases"].as_u64(), row["n_ok"].as_u64()),
+            (Some(4), Some(4))
+        );
+        // Seeds 1…4: mean 2.5, sample std √(5/3), median 2.5, p95 3.85.
+        assert_eq!(row["fake_seed_mean"], 2.5);
+        assert!((row["fake_seed_std"].as_f64().unwrap() - (5.0f64 / 3.0).sqrt()).abs() < 1e-12);
+        assert_eq!(row["fake_seed_p50"], 2.5);
+        assert!((row["fake_seed_p95"].as_f64().unwrap() - 3.85).abs() < 1e-12);
+        assert_eq!(
+            (row["fake_seed_min"].as_f64(), row["fake_seed_max"].as_f64()),
+            (Some(1.0), Some(4.0))
+        );
+        // A column that does not depend on the seed has no spread.
+        let v = speed_kmh / 3.6;
+        assert!((row["fake_speed_m_per_s_mean"].as_f64().unwrap() - v).abs() < 1e-12);
+        assert_eq!(row["fake_speed_m_per_s_std"], 0.0);
+        assert!(row.get("irregularity.seed").is_none() && row.get("fake_title_mean").is_none());
+    }
+    let csv = read(&out.join(STATS_CSV));
+    assert!(csv.starts_with("train.speed_kmh,n_cases,n_ok,n_failed,fake_speed_m_per_s_mean,"));
+    assert_eq!(csv.lines().count(), 3);
+    // The same with 1 job, and no statistics without a sample axis.
+    let one = d.path().join("one");
+    go(
+        &g,
+        &FakeRunner::default(),
+        &options(&one, 1, McapMode::None),
+    )
+    .unwrap();
+    assert_eq!(read(&one.join(STATS_CSV)), csv);
+    let plain = d.grid(GRID).unwrap();
+    let p = d.path().join("plain");
+    go(
+        &plain,
+        &FakeRunner::default(),
+        &options(&p, 1, McapMode::None),
+    )
+    .unwrap();
+    assert!(!p.join(STATS_CSV).exists() && !p.join(STATS_JSONL).exists());
+}
+
+#[test]
+fn statistics_over_names_axes_of_the_grid() {
+    let d = Dir::new();
+    let g = rough_grid(
+        &d,
+        "statistics_over = [\"train.speed_kmh\"]\n[axes]\ntrain.speed_kmh = [36, 72]\nirregularity.seed = [1, 2]\n",
+    )
+    .unwrap();
+    assert_eq!(g.statistics_over(), ["train.speed_kmh"]);
+    let none = rough_grid(
+        &d,
+        "statistics_over = []\n[axes]\nirregularity.seed = [1, 2]\n",
+    )
+    .unwrap();
+    assert!(none.statistics_over().is_empty());
+    // One seed is no sample: no statistics by default.
+    let one = rough_grid(&d, "[axes]\nirregularity.seed = [7]\n").unwrap();
+    assert!(one.statistics_over().is_empty());
+    let e = rough_grid(
+        &d,
+        "statistics_over = [\"irregularity.sed\"]\n[axes]\nirregularity.seed = [1, 2]\n",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("statistics_over[0]") && e.contains("did you mean \"irregularity.seed\""),
+        "{e}"
+    );
+}
