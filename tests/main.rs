@@ -20,4 +20,5 @@ mod irregularity;
 mod mcap_samples;
 mod modal_shipped_cases;
 mod rigid_track_runs;
+mod study_grids;
 mod vehicle;
