@@ -30,6 +30,10 @@ enum Command {
     /// Write the irregularity profiles of a case to CSV (x_m, then one column
     /// per tyre path, metres).
     Profile(commands::profile::Args),
+    /// Design envelope: for every variant of a grid, the intervals of one
+    /// searched key (e.g. the speed) in which every code limit holds, and
+    /// the index governing each boundary (envelope.csv, docs/sweeps.md).
+    Envelope(commands::envelope::Args),
     /// Compute the bridge's natural modes (table, or JSON with --json).
     Modes(commands::modes::Args),
     /// Run one coupled train-bridge simulation (summary.json, MCAP log).
@@ -52,6 +56,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Check(a) => commands::check::run(a),
         Command::Comfort(a) => commands::comfort::run(a),
+        Command::Envelope(a) => commands::envelope::run(a),
         Command::Profile(a) => commands::profile::run(a),
         Command::Modes(a) => commands::modes::run(a),
         Command::Run(a) => commands::run::run(a),

@@ -19,6 +19,7 @@
 //! [`crate::sweep::CaseRunner`] without knowing the solver.
 
 pub mod comfort;
+pub mod envelope;
 pub mod job;
 pub mod mcap_example;
 pub mod run_log;

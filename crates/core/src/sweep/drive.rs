@@ -18,7 +18,7 @@ pub const MAX_JOBS: usize = 256;
 /// The worker threads (`jobs`, or all cores for 0) and a rayon pool of
 /// that many threads, owned by one sweep call (never the global pool).
 /// More than [`MAX_JOBS`] is refused.
-pub(super) fn build_pool(jobs: usize) -> Result<(usize, rayon::ThreadPool), SweepError> {
+pub(crate) fn build_pool(jobs: usize) -> Result<(usize, rayon::ThreadPool), SweepError> {
     if jobs > MAX_JOBS {
         return Err(SweepError::TooManyJobs {
             jobs,

@@ -60,6 +60,7 @@
 //! only in tests and with the `fake-runner` feature.
 
 mod drive;
+pub mod envelope;
 mod error;
 mod execute;
 mod expand;
@@ -83,6 +84,7 @@ pub mod stats;
 mod testing;
 
 pub use drive::MAX_JOBS;
+pub(crate) use drive::build_pool;
 pub use error::{InvalidPoint, SweepError};
 pub use execute::run;
 #[cfg(any(test, feature = "fake-runner"))]

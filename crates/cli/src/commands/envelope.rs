@@ -1,0 +1,129 @@
+//! `monorail-vbi envelope GRID.toml --search KEY=LO..HI [--step S]
+//! [--tolerance T] [--out DIR] [--jobs N]`: for every variant (grid point)
+//! the intervals of KEY in which every judged index holds its limit, and
+//! the index that governs each boundary (`docs/sweeps.md`, *Design
+//! envelopes*).
+
+use super::UsageError;
+use monorail_vbi_core::app::envelope::{self, ENVELOPE_CSV};
+use monorail_vbi_core::sweep::envelope::SearchRange;
+use monorail_vbi_core::sweep::{Grid, results::toml_text};
+use monorail_vbi_core::table::text::text_table;
+use std::path::PathBuf;
+
+/// Arguments of `envelope`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Grid TOML file: a base case and the variant axes (docs/sweeps.md).
+    pub grid: PathBuf,
+    /// The searched scalar key and its range, `KEY=LO..HI`
+    /// (`train.speed_kmh=20..120`); not an axis of the grid.
+    #[arg(long)]
+    pub search: String,
+    /// Scan step (default: a tenth of the range). A passing or failing
+    /// stretch shorter than the step may be missed.
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// Width of the final bracket of each boundary (default: a tenth of the step).
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    /// Output directory for envelope.csv and envelope.jsonl (default:
+    /// beside the grid, `<grid>.envelope/`).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads, 1 to 256 (default: all cores); one variant per thread.
+    #[arg(long, short = 'j', value_parser = clap::value_parser!(u32).range(1..=monorail_vbi_core::sweep::MAX_JOBS as i64))]
+    pub jobs: Option<u32>,
+}
+
+/// `KEY=LO..HI` → (key, lo, hi).
+fn parse_search(s: &str) -> Result<(String, f64, f64), UsageError> {
+    let bad = || {
+        UsageError(format!(
+            "--search {s:?}: expected KEY=LO..HI, e.g. train.speed_kmh=20..120"
+        ))
+    };
+    let (key, range) = s.split_once('=').ok_or_else(bad)?;
+    let (lo, hi) = range.split_once("..").ok_or_else(bad)?;
+    let num = |t: &str| t.trim().parse::<f64>().map_err(|_| bad());
+    let key = key.trim();
+    if key.is_empty() {
+        return Err(bad());
+    }
+    Ok((key.to_string(), num(lo)?, num(hi)?))
+}
+
+/// Runs `envelope`.
+pub fn run(args: Args) -> super::CliResult {
+    let grid = Grid::from_file(&args.grid)?;
+    let (key, lo, hi) = parse_search(&args.search)?;
+    let step = args.step.unwrap_or((hi - lo) / 10.0);
+    let tolerance = args.tolerance.unwrap_or(step / 10.0);
+    let range = SearchRange::checked(lo, hi, step, tolerance)
+        .map_err(|e| UsageError(format!("--search {}: {e}", args.search)))?;
+    let out = args.out.clone().unwrap_or_else(|| {
+        let mut p = args.grid.clone();
+        p.set_extension("envelope");
+        p
+    });
+    envelope::check_search(&grid, &key, &range)?;
+    eprintln!(
+        "envelope: {} variants, {key} over {lo}..{hi} (scan step {step}, tolerance {tolerance}); one irregularity realisation per run",
+        grid.len()
+    );
+    let variants = envelope::envelopes(&grid, &key, range, args.jobs.map_or(0, |j| j as usize))?;
+    envelope::write(&out, &grid, &variants)?;
+    let mut rows = vec![{
+        let mut h = vec!["variant".to_string()];
+        h.extend(grid.axes().iter().map(|a| a.key.clone()));
+        h.extend(["passing intervals".to_string(), "runs".to_string()]);
+        h
+    }];
+    for v in &variants {
+        let mut r = vec![v.index.to_string()];
+        r.extend(grid.point(v.index).into_iter().map(toml_text));
+        match &v.envelope {
+            Err(e) => r.extend([format!("failed: {e}"), String::new()]),
+            Ok(env) => {
+                let iv: Vec<String> = env
+                    .intervals
+                    .iter()
+                    .map(|i| format!("{} .. {}", i.start, i.end))
+                    .collect();
+                r.push(if iv.is_empty() {
+                    "none".to_string()
+                } else {
+                    iv.join("; ")
+                });
+                r.push(env.runs().to_string());
+            }
+        }
+        rows.push(r);
+    }
+    print!("{}", text_table(&rows, 1));
+    println!(
+        "{} variants; envelope in {}",
+        variants.len(),
+        out.join(ENVELOPE_CSV).display()
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_key_and_range() {
+        assert_eq!(
+            parse_search("train.speed_kmh=20..120").unwrap(),
+            ("train.speed_kmh".to_string(), 20.0, 120.0)
+        );
+        for bad in ["train.speed_kmh", "=20..120", "x=20-120", "x=a..b"] {
+            assert!(
+                parse_search(bad).unwrap_err().0.contains("KEY=LO..HI"),
+                "{bad}"
+            );
+        }
+    }
+}
