@@ -138,13 +138,12 @@ pub(super) struct StepSolve {
     /// Diagonal of the modal effective matrix,
     /// A_b = c₀ + (1+α)(c₁ 2ξω + ω²).
     a_b: Vec<f64>,
+    /// 1 / A_b.
+    inv_a_b: Vec<f64>,
     cars: Vec<CarStep>,
     /// h_c = V⁻¹g_c, flattened (each of its car's size), start per tyre.
     h: Vec<f64>,
     h_start: Vec<usize>,
-    /// b_c and the columns of Y = B (I − E)ᵀ per contact.
-    b: Mat<f64>,
-    y: Mat<f64>,
     /// z_k = V_k⁻¹R_k (stacked).
     zv: Vec<f64>,
     /// Schur path: S, its LU factors' right-hand side and permutation.
@@ -157,13 +156,18 @@ pub(super) struct StepSolve {
     /// each step.
     woodbury: bool,
     auto: bool,
-    /// The contacts on the bridge and in contact this step, and the columns
-    /// of Ψ and Y of those contacts only (off-bridge contacts have ψ = b = 0
-    /// and add nothing to S or to the capacitance matrix, so both products
-    /// run over the n_on contacts that do).
+    /// The contacts on the bridge and in contact this step (internal
+    /// order, so grouped by car), and per such contact (compact columns)
+    /// b_c, the column of Y = B (I − E)ᵀ and, on the Schur path, ψ_c. An
+    /// off-bridge contact has ψ = b = 0 and adds nothing to S or to the
+    /// capacitance matrix, so both products run over the n_on contacts
+    /// that do.
     on_idx: Vec<usize>,
-    psi_on: Mat<f64>,
+    b_on: Mat<f64>,
     y_on: Mat<f64>,
+    psi_on: Mat<f64>,
+    /// (I − E_k)ᵀ restricted to a car's on-bridge contacts.
+    imek_on: Mat<f64>,
     /// Woodbury path: A⁻¹Ψ (on-bridge columns), the capacitance matrix and
     /// its permutation and right-hand side.
     w1: Mat<f64>,
@@ -192,6 +196,7 @@ impl StepSolve {
                 coef.c0 + fa * (coef.c1 * 2.0 * sys.modal.zeta[i] * om + om * om)
             })
             .collect();
+        let inv_a_b = a_b.iter().map(|a| 1.0 / a).collect();
         let tyres = &contacts.tyres;
         let (g_dof, g_val) = contacts.g_arrays();
         let mut cars = Vec::with_capacity(sys.cars.len());
@@ -241,13 +246,13 @@ impl StepSolve {
             usize,
             f64,
         >(dim, 1, Par::Seq);
+        let max_car_nc = layout.iter().map(|c| c.nc).max().unwrap_or(0);
         Ok(StepSolve {
             a_b,
+            inv_a_b,
             cars,
             h,
             h_start,
-            b: Mat::zeros(nm, nc),
-            y: Mat::zeros(nm, nc),
             zv: vec![0.0; nv],
             s: Mat::zeros(nm, nm),
             sol: Mat::zeros(nm, 1),
@@ -256,8 +261,10 @@ impl StepSolve {
             woodbury,
             auto,
             on_idx: Vec::with_capacity(nc),
-            psi_on: Mat::zeros(nm, nc),
+            b_on: Mat::zeros(nm, nc),
             y_on: Mat::zeros(nm, nc),
+            psi_on: Mat::zeros(if woodbury && !auto { 0 } else { nm }, nc),
+            imek_on: Mat::zeros(max_car_nc, max_car_nc),
             w1: Mat::zeros(wn, wc),
             cap: Mat::zeros(wc, wc),
             cperm: vec![0; wc],
@@ -315,15 +322,14 @@ impl StepSolve {
             z.fill(0.0);
             matvec_add(&blocks.v_inv, n, &rhs[nm + o..nm + o + n], z);
         }
-        // b_c = w_c ψ_c + (1+α) v c_c ψ_c′ and the modal right-hand side
+        // b_c = w_c ψ_c + (1+α) v c_c ψ_c′ of the contacts on the bridge
+        // (compact columns) and the modal right-hand side
         // R_b + Σ_c w_c ψ_c (g_cᵀ z).
-        let mut any_on = false;
+        self.on_idx.clear();
         for (i, t) in contacts.tyres.iter().enumerate() {
             if !contacts.on[i] || !contacts.active[i] {
-                self.b.col_as_slice_mut(i).fill(0.0);
                 continue;
             }
-            any_on = true;
             let e = fa * v * t.c;
             let o = layout[t.car].offset;
             let (gd, gv) = contacts.g(t);
@@ -331,50 +337,64 @@ impl StepSolve {
             let wgz = t.w * gz;
             let psi = contacts.psi.col_as_slice(i);
             let dpsi = contacts.dpsi.col_as_slice(i);
-            let b = self.b.col_as_slice_mut(i);
+            let b = self.b_on.col_as_slice_mut(self.on_idx.len());
             for m in 0..nm {
                 b[m] = t.w * psi[m] + e * dpsi[m];
                 rhs[m] += wgz * psi[m];
             }
+            self.on_idx.push(i);
         }
+        let n_on = self.on_idx.len();
         // Δq from the Schur complement S = A_b + Σ_k Ψ_k (I − E_k) B_kᵀ.
-        // Off-bridge contacts have ψ = b = 0 and drop out of the products.
         let dq_ok = if nm == 0 {
             true
-        } else if !any_on {
+        } else if n_on == 0 {
             for m in 0..nm {
                 rhs[m] /= self.a_b[m];
             }
             true
         } else {
-            for (car, blocks) in layout.iter().zip(&self.cars) {
-                if car.nc == 0 {
-                    continue;
+            // Y = B (I − E)ᵀ per car, over its on-bridge contacts (a
+            // contiguous run of the compact columns: contacts are grouped
+            // by car).
+            let mut j0 = 0;
+            while j0 < n_on {
+                let k = contacts.tyres[self.on_idx[j0]].car;
+                let first = layout[k].first;
+                let mut j1 = j0;
+                while j1 < n_on && contacts.tyres[self.on_idx[j1]].car == k {
+                    j1 += 1;
                 }
-                let (f0, nc) = (car.first, car.nc);
-                if !contacts.on[f0..f0 + nc].iter().any(|&o| o) {
-                    self.y.as_mut().subcols_mut(f0, nc).fill(0.0);
-                    continue;
+                let imek = &self.cars[k].imek_t;
+                let nk = j1 - j0;
+                for (a, &ia) in self.on_idx[j0..j1].iter().enumerate() {
+                    for (b, &ib) in self.on_idx[j0..j1].iter().enumerate() {
+                        self.imek_on[(a, b)] = imek[(ia - first, ib - first)];
+                    }
                 }
                 faer::linalg::matmul::matmul(
-                    self.y.as_mut().subcols_mut(f0, nc),
+                    self.y_on.as_mut().subcols_mut(j0, nk),
                     faer::Accum::Replace,
-                    self.b.as_ref().subcols(f0, nc),
-                    blocks.imek_t.as_ref(),
+                    self.b_on.as_ref().subcols(j0, nk),
+                    self.imek_on.as_ref().submatrix(0, 0, nk, nk),
                     1.0,
                     Par::Seq,
                 );
+                j0 = j1;
             }
-            self.gather_on(contacts);
-            let n_on = self.on_idx.len() as f64;
             let woodbury = if self.auto {
-                woodbury_is_cheaper(nm as f64, n_on)
+                woodbury_is_cheaper(nm as f64, n_on as f64)
             } else {
                 self.woodbury
             };
             if woodbury {
-                self.solve_woodbury(&mut rhs[..nm])
+                self.solve_woodbury(&mut rhs[..nm], contacts)
             } else {
+                for (j, &i) in self.on_idx.iter().enumerate() {
+                    self.psi_on
+                        .col_as_slice_mut(j)
+                        .copy_from_slice(contacts.psi.col_as_slice(i));
+                }
                 self.solve_schur(&mut rhs[..nm])
             }
         };
@@ -383,37 +403,17 @@ impl StepSolve {
         }
         // rhs[..nm] = Δq. Car increments: Δx_k = z_k + Σ_c (b_cᵀΔq) h_c.
         rhs[nm..nm + nv].copy_from_slice(&self.zv);
-        for (i, t) in contacts.tyres.iter().enumerate() {
-            if !contacts.on[i] || !contacts.active[i] {
-                continue;
-            }
+        for (j, &i) in self.on_idx.iter().enumerate() {
+            let t = &contacts.tyres[i];
             let o = layout[t.car].offset;
             let n = layout[t.car].n;
-            let beta = dot(self.b.col_as_slice(i), &rhs[..nm]);
+            let beta = dot(self.b_on.col_as_slice(j), &rhs[..nm]);
             let h = &self.h[self.h_start[i]..self.h_start[i] + n];
             for (r, hv) in rhs[nm + o..nm + o + n].iter_mut().zip(h) {
                 *r += beta * hv;
             }
         }
         true
-    }
-
-    /// Copies the columns of Ψ and Y of the contacts on the bridge and in
-    /// contact into `psi_on`, `y_on` (in contact order).
-    fn gather_on(&mut self, contacts: &Contacts) {
-        self.on_idx.clear();
-        for (i, (&on, &active)) in contacts.on.iter().zip(&contacts.active).enumerate() {
-            if on && active {
-                let j = self.on_idx.len();
-                self.psi_on
-                    .col_as_slice_mut(j)
-                    .copy_from_slice(contacts.psi.col_as_slice(i));
-                self.y_on
-                    .col_as_slice_mut(j)
-                    .copy_from_slice(self.y.col_as_slice(i));
-                self.on_idx.push(i);
-            }
-        }
     }
 
     /// Solves S Δq = r in place with S = A_b + Ψ Yᵀ formed and factored
@@ -467,29 +467,28 @@ impl StepSolve {
     /// cheaper than the Schur form when there are more modes than
     /// contacts), over the n_on contacts on the bridge. Returns false if
     /// the capacitance matrix is singular.
-    fn solve_woodbury(&mut self, r: &mut [f64]) -> bool {
+    fn solve_woodbury(&mut self, r: &mut [f64], contacts: &Contacts) -> bool {
         let nm = self.a_b.len();
         let nc = self.on_idx.len();
-        for c in 0..nc {
-            let psi = self.psi_on.col_as_slice(c);
+        for (c, &i) in self.on_idx.iter().enumerate() {
+            let psi = contacts.psi.col_as_slice(i);
             let w = self.w1.col_as_slice_mut(c);
             for m in 0..nm {
-                w[m] = psi[m] / self.a_b[m];
+                w[m] = psi[m] * self.inv_a_b[m];
             }
         }
         let mut cap = self.cap.as_mut().submatrix_mut(0, 0, nc, nc);
-        cap.fill(0.0);
-        for c in 0..nc {
-            cap[(c, c)] = 1.0;
-        }
         faer::linalg::matmul::matmul(
             cap.as_mut(),
-            faer::Accum::Add,
+            faer::Accum::Replace,
             self.y_on.as_ref().subcols(0, nc).transpose(),
             self.w1.as_ref().subcols(0, nc),
             1.0,
             Par::Seq,
         );
+        for c in 0..nc {
+            cap[(c, c)] += 1.0;
+        }
         let stack = MemStack::new(&mut self.stack);
         faer::linalg::lu::partial_pivoting::factor::lu_in_place(
             cap.as_mut(),
@@ -506,7 +505,7 @@ impl StepSolve {
             return false;
         }
         for m in 0..nm {
-            r[m] /= self.a_b[m];
+            r[m] *= self.inv_a_b[m];
         }
         {
             let t = &mut self.csol.col_as_slice_mut(0)[..nc];
