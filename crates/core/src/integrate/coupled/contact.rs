@@ -301,8 +301,9 @@ impl Contacts {
         if self.on[i] {
             let psi = self.psi.col_as_slice(i);
             let dpsi = self.dpsi.col_as_slice(i);
-            d += dot(psi, q);
-            dd += dot(psi, qd) + v * dot(dpsi, q);
+            let [pq, pqd, dpq] = dots3(psi, dpsi, q, qd);
+            d += pq;
+            dd += pqd + v * dpq;
         }
         (d, dd)
     }
@@ -332,6 +333,30 @@ impl Contacts {
             }
         }
     }
+}
+
+/// ψᵀq, ψᵀq̇ and ψ′ᵀq in one pass over the modes, each summed exactly as
+/// [`dot`] sums it (four partial sums, then (s₀ + s₁) + (s₂ + s₃) + tail),
+/// so the values are those of three separate `dot` calls.
+#[inline]
+fn dots3(psi: &[f64], dpsi: &[f64], q: &[f64], qd: &[f64]) -> [f64; 3] {
+    let n = psi.len().min(dpsi.len()).min(q.len()).min(qd.len());
+    let (psi, dpsi, q, qd) = (&psi[..n], &dpsi[..n], &q[..n], &qd[..n]);
+    let mut acc = [[0.0f64; 4]; 3];
+    let whole = n / 4 * 4;
+    for j in (0..whole).step_by(4) {
+        for l in 0..4 {
+            let (p, qj) = (psi[j + l], q[j + l]);
+            acc[0][l] += p * qj;
+            acc[1][l] += p * qd[j + l];
+            acc[2][l] += dpsi[j + l] * qj;
+        }
+    }
+    let tail = |a: &[f64], b: &[f64]| -> f64 {
+        a[whole..].iter().zip(&b[whole..]).map(|(x, y)| x * y).sum()
+    };
+    let tails = [tail(psi, q), tail(psi, qd), tail(dpsi, q)];
+    std::array::from_fn(|k| (acc[k][0] + acc[k][1]) + (acc[k][2] + acc[k][3]) + tails[k])
 }
 
 /// The surface under a contact patch of half-length `h`: the patch mean
