@@ -33,6 +33,14 @@ use faer::{Mat, MatMut, MatRef, Par, Side};
 /// rigid in the residual: ‖Kφ − λMφ‖ / max(‖Kφ‖, 10⁻⁸ ‖K‖₁ ‖φ‖).
 pub const RIGID_FLOOR: f64 = 1e-8;
 
+/// Relative residual above which a Krylov–Schur pair is refined by inverse
+/// iteration (well below the acceptance limit of the modal
+/// analysis, so that a healthy solve is left as it is).
+pub const REFINE_ABOVE: f64 = 1e-7;
+
+/// Most inverse-iteration steps of the refinement of one pair.
+const REFINE_STEPS: usize = 6;
+
 /// Default spectral shift σ = −(2π · 0.1 Hz)², rad²/s².
 pub const DEFAULT_SHIFT: f64 = -0.394_784_176_043_574_3;
 
@@ -131,12 +139,20 @@ pub fn lowest_modes(
     if nev == 0 {
         return Err(ModalError::NotConverged("the model has no free DOF".into()));
     }
+    // Krylov–Schur needs a search space smaller than the model; when the
+    // requested modes would fill it, the model is small enough for the
+    // dense solver.
     let shifted = add_scaled(k, m, -sigma);
     let chol = SparseCholesky::new(&shifted).map_err(|e| {
         ModalError::NotConverged(format!(
             "K − σM is not positive definite (σ = {sigma:.3e}): {e:?}; the mass matrix may be singular"
         ))
     })?;
+    if (2 * nev + 20).max(40) >= n {
+        let mut pairs = dense_shift_invert(k, m, nev, sigma)?;
+        refine(k, m, &chol, &mut pairs);
+        return Ok(pairs);
+    }
     let op = ShiftInvert {
         chol: &chol,
         m,
@@ -197,7 +213,86 @@ pub fn lowest_modes(
             phi[(*f, j)] = vecs[(i, j)];
         }
     }
-    rayleigh_ritz(k, m, phi)
+    let mut pairs = rayleigh_ritz(k, m, phi)?;
+    refine(k, m, &chol, &mut pairs);
+    Ok(pairs)
+}
+
+/// Inverse iteration on each pair whose residual is above [`REFINE_ABOVE`]:
+/// x ← (K − σM)⁻¹ M φ, mass-normalised, λ its Rayleigh quotient. The
+/// Rayleigh–Ritz combination of a large Krylov block can leave
+/// round-off-level components of very stiff local motions in a mode (its
+/// eigenvalue exact to 12 digits, its residual ‖Kφ − λMφ‖/‖Kφ‖ not); one
+/// step divides them by (λ_stiff − σ)/(λ − σ). The vector is iterated
+/// alone (no new combination with the block, which would bring such
+/// components back), and a step is kept only while it lowers the residual:
+/// repeated steps drift towards the lower neighbours.
+fn refine(k: &SparseMatrix, m: &SparseMatrix, chol: &SparseCholesky, pairs: &mut EigenPairs) {
+    let n = pairs.vectors.nrows();
+    let k_norm = norm_1(k);
+    let mut ws = chol.workspace(1);
+    let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
+    for j in 0..pairs.eigenvalues.len() {
+        for _ in 0..REFINE_STEPS {
+            if pairs.residuals[j] <= REFINE_ABOVE {
+                break;
+            }
+            let phi: Vec<f64> = (0..n).map(|i| pairs.vectors[(i, j)]).collect();
+            mat_vec(m, &phi, &mut mx);
+            let mut x = Mat::from_fn(n, 1, |i, _| mx[i]);
+            chol.solve_in_place(x.as_mut(), MemStack::new(&mut ws));
+            let mut x: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
+            mat_vec(m, &x, &mut mx);
+            mat_vec(k, &x, &mut kx);
+            let xmx: f64 = x.iter().zip(&mx).map(|(a, b)| a * b).sum();
+            let xkx: f64 = x.iter().zip(&kx).map(|(a, b)| a * b).sum();
+            if !(xmx > 0.0) {
+                break;
+            }
+            let (s, lambda) = (xmx.sqrt().recip(), xkx / xmx);
+            // Keep the sign convention of the pair.
+            let dot: f64 = x.iter().zip(&phi).map(|(a, b)| a * b).sum();
+            let s = if dot < 0.0 { -s } else { s };
+            for ((a, b), c) in x.iter_mut().zip(kx.iter_mut()).zip(mx.iter_mut()) {
+                *a *= s;
+                *b *= s;
+                *c *= s;
+            }
+            let r = residual(&kx, &mx, &x, lambda, k_norm);
+            if !(r < pairs.residuals[j]) {
+                break;
+            }
+            for (i, v) in x.iter().enumerate() {
+                pairs.vectors[(i, j)] = *v;
+            }
+            pairs.eigenvalues[j] = lambda;
+            pairs.residuals[j] = r;
+        }
+    }
+}
+
+/// ‖K‖₁ (largest column sum): the round-off floor of ‖Kφ‖ for a (nearly)
+/// rigid mode, where ‖Kφ‖ itself is noise.
+fn norm_1(k: &SparseMatrix) -> f64 {
+    (0..k.ncols())
+        .map(|j| k.val_of_col(j).iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0f64, f64::max)
+}
+
+/// ‖Kφ − λMφ‖ / max(‖Kφ‖, 10⁻⁸ ‖K‖₁ ‖φ‖) from Kφ, Mφ and φ.
+fn residual(kv: &[f64], mv: &[f64], phi: &[f64], lambda: f64, k_norm: f64) -> f64 {
+    let (mut r2, mut k2, mut p2) = (0.0, 0.0, 0.0);
+    for ((k, m), p) in kv.iter().zip(mv).zip(phi) {
+        let r = k - lambda * m;
+        r2 += r * r;
+        k2 += k * k;
+        p2 += p * p;
+    }
+    let scale = k2
+        .sqrt()
+        .max(RIGID_FLOOR * k_norm * p2.sqrt())
+        .max(f64::MIN_POSITIVE);
+    r2.sqrt() / scale
 }
 
 /// Rayleigh–Ritz on the column space of `phi`: solves the projected
@@ -225,24 +320,16 @@ pub fn rayleigh_ritz(
     normalise_signs(&mut out.vectors);
     let kv = sparse_times(k, out.vectors.as_ref());
     let mv = sparse_times(m, out.vectors.as_ref());
-    // ‖K‖₁ (largest column sum): the round-off floor of ‖Kφ‖ for a
-    // (nearly) rigid mode, where ‖Kφ‖ itself is noise.
-    let k_norm = (0..k.ncols())
-        .map(|j| k.val_of_col(j).iter().map(|v| v.abs()).sum::<f64>())
-        .fold(0.0f64, f64::max);
+    let k_norm = norm_1(k);
     for j in 0..p {
-        let (mut r2, mut k2, mut p2) = (0.0, 0.0, 0.0);
-        for i in 0..n {
-            let r = kv[(i, j)] - out.eigenvalues[j] * mv[(i, j)];
-            r2 += r * r;
-            k2 += kv[(i, j)] * kv[(i, j)];
-            p2 += out.vectors[(i, j)] * out.vectors[(i, j)];
-        }
-        let scale = k2
-            .sqrt()
-            .max(RIGID_FLOOR * k_norm * p2.sqrt())
-            .max(f64::MIN_POSITIVE);
-        out.residuals[j] = r2.sqrt() / scale;
+        let col = |a: &Mat<f64>| -> Vec<f64> { (0..n).map(|i| a[(i, j)]).collect() };
+        out.residuals[j] = residual(
+            &col(&kv),
+            &col(&mv),
+            &col(&out.vectors),
+            out.eigenvalues[j],
+            k_norm,
+        );
     }
     Ok(out)
 }
