@@ -1,11 +1,12 @@
 //! Tyres crossing span joints and bridge ends, against hand calculations:
 //! the contact patch averages each of its parts over the surface it lies on
 //! (a span, or the rigid ground beyond a bridge end), a point contact gets
-//! no velocity kick at a slope discontinuity, and a smooth crossing of the
-//! Chongqing viaduct's joints keeps every tyre in compression. (With its
-//! end spans on piers next to rigid ground, the shipped layout has a step
-//! at both bridge ends that the patch's damper feels as c v [ψ]/L_p:
-//! docs/model.md, "Joints and bridge ends".)
+//! no velocity kick at a slope discontinuity, a smooth crossing of the
+//! Chongqing viaduct's joints keeps every tyre in compression (its judged
+//! spans between modelled approach spans on the same piers: a pier-borne
+//! end next to rigid ground would step, and the patch's damper would feel
+//! c v [ψ]/L_p, docs/model.md, "Joints and bridge ends"), and the static
+//! step reported at each joint is the bearing compression by hand.
 
 use monorail_vbi_core::app::job::run_case;
 use monorail_vbi_core::case::Case;
@@ -214,21 +215,15 @@ fn the_patch_force_at_a_half_on_half_off_position_is_the_hand_value() {
 #[test]
 fn a_smooth_crossing_of_the_chongqing_viaduct_keeps_every_tyre_in_compression() {
     // The shipped Chongqing case without roughness, two cars, default
-    // 0.2 m patch, with its end supports on abutments (rigid ground on both
-    // sides of the end joints), so that every joint is crossed on a surface
-    // that is continuous: the two pier joints at 22 m and 44 m (kinks of the
-    // beam-end rotations, lateral-coupled ends on a common cap) and the two
-    // abutment ends. Reference: the guide and stabilizing tyres' 5000 N
-    // preload; no tyre may lose more than 10 % of it, none may pull.
+    // 0.2 m patch: the train arrives on a modelled approach span (outer end
+    // on an abutment) that shares the end pier's cap and finger joint with
+    // the judged spans, so that every joint is crossed on a surface that is
+    // continuous: the kinks of the beam-end rotations at −22, 0, 22, 44, 66
+    // and 88 m and no step anywhere. Reference: the guide and stabilizing
+    // tyres' 5000 N preload; no tyre may lose more than 10 % of it, none
+    // may pull.
     let c = Case::from_file(case_path("chongqing-pc-22m.toml")).unwrap();
-    let sets = [
-        ("irregularity", "{ kind = \"none\" }"),
-        ("train.cars", "2"),
-        (
-            "bridge.supports",
-            "[\"abutment\", \"pier\", \"pier\", \"abutment\"]",
-        ),
-    ];
+    let sets = [("irregularity", "{ kind = \"none\" }"), ("train.cars", "2")];
     let c = c
         .with_overrides(sets.iter().map(|(k, v)| (*k, parse_value(v))))
         .unwrap();
@@ -236,7 +231,7 @@ fn a_smooth_crossing_of_the_chongqing_viaduct_keeps_every_tyre_in_compression() 
     let out = run_case(&c, None).unwrap();
     let offsets: Vec<f64> = prepared.train.tyre_offsets_m().collect();
     let mut i = 0;
-    let mut crossed = [false; 4];
+    let mut crossed = [false; 5];
     for car in &out.result.cars {
         for (name, f) in car.tyre_names.iter().zip(&car.tyre_force_n) {
             let lowest = f.iter().copied().fold(f64::INFINITY, f64::min);
@@ -250,8 +245,9 @@ fn a_smooth_crossing_of_the_chongqing_viaduct_keeps_every_tyre_in_compression() 
                 "{}: tyre {name} down to {lowest} N",
                 car.name
             );
-            // The tyre did cross every joint during the record.
-            for (j, xj) in [0.0, 22.0, 44.0, 66.0].iter().enumerate() {
+            // The tyre did cross every joint up to the end of the judged
+            // spans during the record.
+            for (j, xj) in [-22.0, 0.0, 22.0, 44.0, 66.0].iter().enumerate() {
                 crossed[j] |= out
                     .result
                     .position_m
@@ -263,4 +259,68 @@ fn a_smooth_crossing_of_the_chongqing_viaduct_keeps_every_tyre_in_compression() 
     }
     assert_eq!(i, offsets.len());
     assert!(crossed.iter().all(|&c| c), "joints crossed: {crossed:?}");
+}
+
+#[test]
+fn the_static_step_at_a_joint_is_the_bearing_compression_by_hand() {
+    // Reference: three 25 m simple spans, each end on its own vertical
+    // bearing spring k = 1e8 N/m on rigid ground, under the single sprung
+    // mass of the Yang & Yau benchmark (one running tyre, P = 5750 g). With
+    // the tyre at x_t on span A = [a, b], A's end bearing at b carries
+    // P (x_t − a)/L and sinks by that over k, the span after the joint is
+    // unloaded: the running surface steps by +P (x_t − a)/(L k) (after
+    // minus before); with the tyre on the span B = [b, c] after it, by
+    // −P (c − x_t)/(L k); at the bridge ends the ground is the other side.
+    // The statics stand the train every 0.25 m, so the largest step is
+    // within 0.25/L of P/k.
+    let c = Case::from_file(case_path("benchmarks/yang-yau-sprung-mass.toml")).unwrap();
+    let sets = [
+        ("bridge.spans_m", "[25.0, 25.0, 25.0]"),
+        ("bridge.bearings.vertical_n_per_m", "1.0e8"),
+        ("solver.fidelity", "\"force\""),
+        ("modal.cutoff_hz", "60.0"),
+        ("solver.dt_s", "0.002"),
+    ];
+    let c = c
+        .with_overrides(sets.iter().map(|(k, v)| (*k, parse_value(v))))
+        .unwrap();
+    let prepared = Prepared::new(&c).unwrap();
+    let offset = prepared.train.tyre_offsets_m().next().unwrap();
+    let out = run_case(&c, None).unwrap();
+    let (l, k, p) = (25.0, 1.0e8, 5750.0 * 9.81);
+    let joints = &out.summary.joints;
+    let labels: Vec<(&str, &str)> = joints
+        .iter()
+        .map(|j| (j.before.as_str(), j.after.as_str()))
+        .collect();
+    assert_eq!(
+        labels,
+        [
+            ("ground", "s0"),
+            ("s0", "s1"),
+            ("s1", "s2"),
+            ("s2", "ground")
+        ]
+    );
+    for (n, j) in joints.iter().enumerate() {
+        assert!((j.x_m - l * n as f64).abs() < 1e-12 && j.judged);
+        assert_eq!(j.surfaces.len(), 1);
+        let s = &j.surfaces[0];
+        assert_eq!((s.surface.as_str(), s.tyre.as_str()), ("running", "spring"));
+        let xt = s.train_front_m + offset;
+        // A tyre at the end of the last span is on it (the last span is
+        // closed); at any other joint it is on the span that starts there.
+        let hand = if xt < j.x_m || j.after == "ground" {
+            p * (xt - (j.x_m - l)) / (l * k)
+        } else {
+            -p * (j.x_m + l - xt) / (l * k)
+        };
+        assert!(
+            (s.step_m - hand).abs() < 1e-9 * p / k,
+            "joint at {} m: step {} m, by hand {hand} m (tyre at {xt} m)",
+            j.x_m,
+            s.step_m
+        );
+        assert!(s.step_m.abs() >= p / k * (1.0 - 0.25 / l) - 1e-15);
+    }
 }

@@ -1,7 +1,8 @@
 //! The shipped bridge cases: identities of the modal basis (mass and
 //! stiffness orthogonality), sparse against dense eigensolver, determinism,
-//! the model's mass by hand, the JSON contract, and the modes beside the
-//! seed papers' tables (target ±15 %, docs/validation.md).
+//! the model's mass by hand, the JSON contract, and the modes of the
+//! structures the seed papers model (without the modelled approach spans)
+//! beside their tables (target ±10 %, docs/validation.md).
 
 use monorail_vbi_core::case::build;
 use monorail_vbi_core::fe::BridgeModel;
@@ -10,6 +11,13 @@ use monorail_vbi_verification::{assert_rel, load_case, modes_of, rel_diff};
 
 const CHONGQING: &str = "chongqing-pc-22m.toml";
 const WUHU: &str = "wuhu-composite-28.71m.toml";
+
+/// The override that removes the modelled approach spans: the structure
+/// the seed paper models (seed 001: the three spans on four piers; seed
+/// 003: the span on its two piers).
+fn paper_structure() -> [(&'static str, toml::Value); 1] {
+    [("bridge.approach.spans_per_end", toml::Value::Integer(0))]
+}
 
 /// max |ΦᵀMΦ − I| and max |ΦᵀKΦ − Λ| / λ_max, from element matrices on the
 /// full DOFs (an assembly path independent of the free-DOF K and M).
@@ -44,7 +52,7 @@ fn orthogonality(bridge: &BridgeModel, basis: &ModalBasis) -> (f64, f64) {
 #[test]
 fn chongqing_modes_are_mass_and_stiffness_orthonormal() {
     let (bridge, basis) = modes_of(&load_case(CHONGQING, &[]));
-    assert_eq!(basis.n_modes(), 120);
+    assert_eq!(basis.n_modes(), 200);
     let (em, ek) = orthogonality(&bridge, &basis);
     assert!(em < 1e-8, "|ΦᵀMΦ − I| = {em:.2e}");
     assert!(ek < 1e-8, "|ΦᵀKΦ − Λ|/λmax = {ek:.2e}");
@@ -61,17 +69,19 @@ fn chongqing_modes_are_mass_and_stiffness_orthonormal() {
 #[test]
 fn wuhu_modes_are_mass_orthonormal() {
     let (bridge, basis) = modes_of(&load_case(WUHU, &[]));
-    assert_eq!(basis.n_modes(), 120);
+    assert_eq!(basis.n_modes(), 320);
     let (em, ek) = orthogonality(&bridge, &basis);
     assert!(em < 1e-8 && ek < 1e-8, "{em:.2e} {ek:.2e}");
 }
 
 #[test]
 fn chongqing_total_mass_by_hand() {
-    // Beams 2 x 3 x 22 m x 0.825 m² x 2600; diaphragms 6 x (3 x 292.5 +
-    // 2 x 912.6); piers 4 x 7 m x 1.7² x 2500; caps 4 x 31 875 kg.
-    let hand = 2.0 * 3.0 * 22.0 * 0.825 * 2600.0
-        + 6.0 * (3.0 * 292.5 + 2.0 * 912.6)
+    // Beams 2 x 5 x 22 m x 0.825 m² x 2600 (three judged spans and one
+    // approach span at each end); diaphragms, solid where they fill the
+    // 0.45 m x 1.0 m void: 10 x 0.45 x 2600 x (3 x 0.25 + 2 x 0.78);
+    // piers 4 x 7 m x 1.7² x 2500; caps 4 x 31 875 kg.
+    let hand = 2.0 * 5.0 * 22.0 * 0.825 * 2600.0
+        + 10.0 * 0.45 * 2600.0 * (3.0 * 0.25 + 2.0 * 0.78)
         + 4.0 * 7.0 * 1.7 * 1.7 * 2500.0
         + 4.0 * 31875.0;
     let (bridge, basis) = modes_of(&load_case(CHONGQING, &[]));
@@ -163,36 +173,61 @@ fn first(basis: &ModalBasis, pred: impl Fn(&modal::ModeInfo) -> bool) -> f64 {
 
 #[test]
 fn chongqing_modes_beside_seed_001_table_3() {
-    // Seed 001 Table 3 (ANSYS SOLID73 model): 3.07 Hz pier lateral (mode 1),
-    // 3.69 Hz first track-beam lateral, 4.50 Hz piers longitudinal with the
-    // beams "floating", 6.42 Hz first track-beam vertical. Target ±15 %.
-    let (_, b) = modes_of(&load_case(CHONGQING, &[]));
+    // Seed 001 Table 3 (ANSYS SOLID73 model of the three spans on four
+    // piers): 3.07 Hz pier lateral (mode 1), 3.69 Hz first track-beam
+    // lateral, 4.50 Hz piers longitudinal with the beams "floating", 6.42 Hz
+    // first track-beam vertical. Target ±10 % (dynamic moduli; the pier-
+    // lateral group 10–12 is out of it, docs/validation.md).
+    let (_, b) = modes_of(&load_case(CHONGQING, &paper_structure()));
     let lateral_first = b.frequencies_hz[0];
     assert!(
         b.modes[0].effective_mass_fraction[1] > 0.4,
         "mode 1 is the lateral sway"
     );
-    assert_rel("first lateral (pier) mode [Hz]", lateral_first, 3.07, 0.15);
+    assert_rel("first lateral (pier) mode [Hz]", lateral_first, 3.07, 0.10);
     let beam_lateral = first(&b, |m| {
         m.class.kind == ModeKind::LateralBending && m.class.beam_phase == Some(BeamPhase::AntiPhase)
     });
-    assert_rel("track-beam lateral bending [Hz]", beam_lateral, 3.69, 0.15);
+    assert_rel("track-beam lateral bending [Hz]", beam_lateral, 3.69, 0.10);
     let longitudinal = first(&b, |m| {
         m.class.kind == ModeKind::Pier && m.class.direction == Direction::Longitudinal
     });
-    assert_rel("piers longitudinal [Hz]", longitudinal, 4.50, 0.15);
+    assert_rel("piers longitudinal [Hz]", longitudinal, 4.50, 0.10);
     let vertical = first(&b, |m| {
         m.class.kind == ModeKind::VerticalBending && m.class.beam_phase == Some(BeamPhase::InPhase)
     });
-    assert_rel("track-beam vertical bending [Hz]", vertical, 6.42, 0.15);
+    assert_rel("track-beam vertical bending [Hz]", vertical, 6.42, 0.10);
+}
+
+/// Correlation of the vertical displacements of the two track beams' axis
+/// nodes in the full-DOF shape `phi`: +1 in phase, −1 in anti-phase.
+fn vertical_correlation(bridge: &BridgeModel, phi: &[f64]) -> f64 {
+    let nodes = |b: usize| -> Vec<usize> {
+        bridge.track_beams[b]
+            .spans
+            .iter()
+            .flat_map(|s| s.nodes.iter().copied())
+            .collect()
+    };
+    let (a, c) = (nodes(0), nodes(1));
+    let (mut s01, mut s00, mut s11) = (0.0, 0.0, 0.0);
+    for (i, j) in a.iter().zip(&c) {
+        let (x, y) = (phi[6 * i + 2], phi[6 * j + 2]);
+        s01 += x * y;
+        s00 += x * x;
+        s11 += y * y;
+    }
+    s01 / (s00 * s11).sqrt().max(f64::MIN_POSITIVE)
 }
 
 #[test]
 fn wuhu_modes_beside_seed_003_table_3() {
-    // Seed 003 Table 3: 3.323 Hz transverse, piers in phase (mode 1); 4.256
-    // transverse, piers in reverse phase; 5.771 vertical; 7.338 torsional;
-    // 8.853 transverse (track beams only). Target ±15 %.
-    let (bridge, b) = modes_of(&load_case(WUHU, &[]));
+    // Seed 003 Table 3 (one span on two piers): 3.323 Hz transverse, piers
+    // in phase (mode 1); 4.256 transverse, piers in reverse phase; 5.771
+    // vertical; 7.338 torsional; 8.853 transverse (track beams only).
+    // Target ±10 % (the plate thicknesses and the mid-span cross-frame are
+    // readings of seed 003 Fig. 2, docs/validation.md).
+    let (bridge, b) = modes_of(&load_case(WUHU, &paper_structure()));
     assert!(
         b.modes[0].effective_mass_fraction[1] > 0.4,
         "mode 1 is the lateral sway"
@@ -201,7 +236,7 @@ fn wuhu_modes_beside_seed_003_table_3() {
         "transverse, piers in phase [Hz]",
         b.frequencies_hz[0],
         3.323,
-        0.15,
+        0.10,
     );
     // Piers in reverse phase: the next lateral pier mode, whose pier tops
     // move in opposite directions.
@@ -216,19 +251,20 @@ fn wuhu_modes_beside_seed_003_table_3() {
         "transverse, piers in reverse phase [Hz]",
         reverse,
         4.256,
-        0.15,
+        0.10,
     );
     let vertical = first(&b, |m| {
         m.class.kind == ModeKind::VerticalBending && m.class.beam_phase == Some(BeamPhase::InPhase)
     });
-    assert_rel("vertical [Hz]", vertical, 5.771, 0.15);
-    // Torsion of the twin-girder deck: the beams bend vertically in
-    // anti-phase.
+    assert_rel("vertical [Hz]", vertical, 5.771, 0.10);
+    // Torsion of the twin-girder deck: the track beams bend vertically in
+    // anti-phase (the deck also sways, so the shape, not the dominant
+    // kinetic direction, says it).
     let torsion = first(&b, |m| {
         m.class.kind == ModeKind::VerticalBending
-            && m.class.beam_phase == Some(BeamPhase::AntiPhase)
+            && vertical_correlation(&bridge, &b.shape(m.index - 1)) < -0.5
     });
-    assert_rel("torsional [Hz]", torsion, 7.338, 0.15);
+    assert_rel("torsional [Hz]", torsion, 7.338, 0.10);
     // Transverse bending of the braced deck (bracing stores most strain).
     let deck_lateral = first(&b, |m| {
         m.class.kind == ModeKind::CrossBeam && m.class.direction == Direction::Lateral
@@ -237,7 +273,7 @@ fn wuhu_modes_beside_seed_003_table_3() {
         "transverse, track beams only [Hz]",
         deck_lateral,
         8.853,
-        0.15,
+        0.10,
     );
 }
 

@@ -676,6 +676,94 @@ mod tests {
         }
     }
 
+    /// Diaphragm segments with a stiffer section: the mid-span deflection
+    /// under a central point load P of a simple span whose EI and κGA are
+    /// piecewise constant is, by virtual work (unit load at mid-span,
+    /// m = x/2, v = 1/2 on the first half, symmetric),
+    /// δ = 2 ∫₀^{L/2} P x²/(4 EI(x)) dx + ∫₀^L P/(4 κGA(x)) dx,
+    /// integrated exactly segment by segment; the element is exact at its
+    /// nodes for nodal loads, so the tolerance is round-off. The mass of a
+    /// rigid translation is ρA of the box over its length plus ρA of the
+    /// solid over the segments (the thickness placed inside the span at the
+    /// ends).
+    #[test]
+    fn diaphragm_segments_stiffen_the_span_as_piecewise_virtual_work() {
+        let (l, p) = (20.0, 1.0e5);
+        let bx = Section::new(
+            SectionShape::HollowBox(crate::fe::HollowBox {
+                outer_width_m: 0.85,
+                outer_height_m: 1.5,
+                web_thickness_m: 0.2,
+                top_flange_thickness_m: 0.25,
+                bottom_flange_thickness_m: 0.25,
+            }),
+            C30,
+        );
+        let solid = rectangle(0.85, 1.5);
+        let mut input = BridgeInput::simple_span(l, bx.clone(), 0.425, 0.75, 0.5);
+        // Middle ones 0.5 m thick at the quarter points and mid-span, end
+        // ones 1.2 m thick from each end.
+        input.diaphragms = vec![
+            Diaphragms {
+                span_fractions: vec![0.25, 0.5, 0.75],
+                kind: DiaphragmKind::Segment {
+                    section: solid.clone(),
+                    thickness_m: 0.5,
+                },
+                spans: None,
+            },
+            Diaphragms {
+                span_fractions: vec![0.0, 1.0],
+                kind: DiaphragmKind::Segment {
+                    section: solid.clone(),
+                    thickness_m: 1.2,
+                },
+                spans: None,
+            },
+        ];
+        let bridge = BridgeModel::build(&input).unwrap();
+        let nodes = &bridge.track_beams[0].spans[0].nodes;
+        let mid = *nodes
+            .iter()
+            .find(|&&n| (bridge.model.nodes[n].x - l / 2.0).abs() < 1e-9)
+            .unwrap();
+        let solver = StaticSolver::new(&bridge.model).unwrap();
+        let mut load = vec![0.0; bridge.n_full()];
+        load[6 * mid + 2] = -p;
+        let got = -solver.solve(&load)[6 * mid + 2];
+        let (pb, ps) = (BeamProperties::of(&bx), BeamProperties::of(&solid));
+        let ei = |q: &BeamProperties| q.youngs_modulus_pa * q.section.i_y_m4;
+        let kga = |q: &BeamProperties| q.shear_modulus_pa * q.section.shear_area_z_m2;
+        // Segments of the first half: [0, 1.2] solid, [4.75, 5.25] solid,
+        // [9.75, 10] solid (half the mid-span one), box elsewhere.
+        let solid_parts = [(0.0, 1.2), (4.75, 5.25), (9.75, 10.0)];
+        let bending = |a: f64, b: f64, ei: f64| p * (b.powi(3) - a.powi(3)) / (12.0 * ei);
+        let mut exact = 0.0;
+        let mut x = 0.0;
+        for (a, b) in solid_parts {
+            exact += 2.0 * bending(x, a, ei(&pb)) + 2.0 * bending(a, b, ei(&ps));
+            exact += 2.0 * p * (a - x) / (4.0 * kga(&pb)) + 2.0 * p * (b - a) / (4.0 * kga(&ps));
+            x = b;
+        }
+        assert!((got / exact - 1.0).abs() < 1e-9, "{got} vs {exact}");
+        // Stiffer than the box alone, by the share the segments carry.
+        let plain = {
+            let b = BridgeModel::build(&BridgeInput::simple_span(l, bx.clone(), 0.425, 0.75, 0.5))
+                .unwrap();
+            let n = b.track_beams[0].spans[0].nodes[b.track_beams[0].spans[0].nodes.len() / 2];
+            let mut f = vec![0.0; b.n_full()];
+            f[6 * n + 2] = -p;
+            -StaticSolver::new(&b.model).unwrap().solve(&f)[6 * n + 2]
+        };
+        assert!(got < plain);
+        let rho = C30.density_kg_per_m3;
+        let t_solid = 2.0 * 1.2 + 3.0 * 0.5;
+        let mass = rho * (pb.section.area_m2 * (l - t_solid) + ps.section.area_m2 * t_solid);
+        let r = bridge.model.rigid_translation(2);
+        let m = bridge.model.mass_inner(&r, &r);
+        assert!((m / mass - 1.0).abs() < 1e-12, "{m} vs {mass}");
+    }
+
     /// An input that does not fit together names what is wrong; a mesh
     /// beyond the node limit is its own error.
     #[test]

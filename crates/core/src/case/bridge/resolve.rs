@@ -227,3 +227,102 @@ pub fn explain(e: FeError, spec: &CaseSpec, v: &Validator<'_>) -> crate::Error {
         other => other.into(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::Case;
+
+    /// Three 22 m spans on four piers with cross-beams on the first span
+    /// and diaphragms on the last.
+    fn viaduct(extra: &str) -> String {
+        format!(
+            r#"{}
+track_beams = 2
+beam_spacing_m = 3.7
+{extra}
+[sections.pier]
+kind = "rectangle"
+material = "c60"
+width_m = 1.7
+height_m = 1.7
+
+[bridge.piers]
+heights_m = [7.0, 8.0, 9.0, 10.0]
+section = "pier"
+cap_height_m = 1.5
+
+[[bridge.cross_beams]]
+section = "pier"
+span_fractions = [0.5]
+spans = [0]
+
+[[bridge.diaphragms]]
+span_fractions = [0.5]
+mass_kg = 300.0
+spans = [2]
+"#,
+            crate::case::bridge::MINIMAL_BRIDGE_TOML.replace("[22.0]", "[22.0, 22.0, 22.0]")
+        )
+    }
+
+    fn input(text: &str) -> BridgeInput {
+        let c = Case::from_toml_str(text, "t.toml", ".").expect("valid case");
+        resolve(c.spec(), &c.validator()).expect("resolves")
+    }
+
+    #[test]
+    fn approach_spans_repeat_the_end_spans_outwards() {
+        // Reference: the same viaduct written out span by span (two more
+        // spans, their supports, pier heights and span lists by hand).
+        let got = input(&viaduct(
+            "[bridge.approach]\nspans_per_end = 1\nouter_support = \"pier\"\n",
+        ));
+        let mut want = input(
+            &viaduct("supports = [\"pier\", \"pier\", \"pier\", \"pier\", \"pier\", \"pier\"]\n")
+                .replace("[22.0, 22.0, 22.0]", "[22.0, 22.0, 22.0, 22.0, 22.0]")
+                .replace("[7.0, 8.0, 9.0, 10.0]", "[7.0, 7.0, 8.0, 9.0, 10.0, 10.0]")
+                .replace("spans = [0]", "spans = [0, 1]")
+                .replace("spans = [2]", "spans = [3, 4]"),
+        );
+        want.first_support_x_m = -22.0;
+        assert_eq!(got, want);
+        // Two per end, outer ends on abutments: the intermediate approach
+        // supports are piers of the end piers' height.
+        let two = input(&viaduct("[bridge.approach]\nspans_per_end = 2\n"));
+        use SupportKind::{Abutment as A, Pier as P};
+        assert_eq!(two.supports, [A, P, P, P, P, P, P, A]);
+        assert_eq!(
+            two.piers.as_ref().unwrap().heights_m,
+            [7.0, 7.0, 8.0, 9.0, 10.0, 10.0]
+        );
+        assert_eq!(two.first_support_x_m, -44.0);
+        assert_eq!(two.cross_beams[0].spans, Some(vec![0, 1, 2]));
+        assert_eq!(two.diaphragms[0].spans, Some(vec![4, 5, 6]));
+        // None: the input of the judged spans alone.
+        let none = input(&viaduct("[bridge.approach]\nspans_per_end = 0\n"));
+        assert_eq!(none, input(&viaduct("")));
+    }
+
+    #[test]
+    fn approach_spans_need_end_piers_and_simple_spans() {
+        for (extra, needle) in [
+            (
+                "supports = [\"abutment\", \"pier\", \"pier\", \"pier\"]\n[bridge.approach]\nspans_per_end = 1\n",
+                "both end supports must be \"pier\"",
+            ),
+            (
+                "continuity = \"continuous\"\n[bridge.approach]\nspans_per_end = 1\n",
+                "simply-supported",
+            ),
+            ("[bridge.approach]\nspans_per_end = 11\n", "from 0 to 10"),
+        ] {
+            let e = Case::from_toml_str(&viaduct(extra), "t.toml", ".").unwrap_err();
+            let s = e.to_string();
+            assert!(
+                s.contains("bridge.approach.spans_per_end") && s.contains(needle),
+                "{s}"
+            );
+        }
+    }
+}
