@@ -102,13 +102,23 @@ fn chongqing_total_mass_by_hand() {
 
 #[test]
 fn sparse_solver_matches_the_dense_reference_on_a_coarse_bridge() {
-    // Coarse mesh (≈ 600 DOFs): dense generalized eigenproblem as reference.
+    // Coarse mesh (≈ 1000 DOFs): the dense generalized eigenproblem as
+    // reference, in its shift-inverted form (Cholesky of K − σM, all of
+    // L⁻¹ M L⁻ᵀ): the low modes are its largest eigenvalues, accurate to
+    // rounding, where the direct form L⁻¹ K L⁻ᵀ (M = L Lᵀ) loses
+    // ε λ_max/λ to the short stiff diaphragm segments (5e-9 on mode 2).
     let case = load_case(
         CHONGQING,
         &[("bridge.element_length_m", toml::Value::Float(2.75))],
     );
     let (bridge, basis) = modes_of(&case);
-    let dense = eigen::dense_modes(&bridge.model.k, &bridge.model.m).unwrap();
+    let dense = eigen::dense_shift_invert(
+        &bridge.model.k,
+        &bridge.model.m,
+        basis.n_modes(),
+        eigen::DEFAULT_SHIFT,
+    )
+    .unwrap();
     for (j, w) in basis.omega_rad_s.iter().enumerate() {
         let d = dense.eigenvalues[j];
         assert!(
@@ -291,7 +301,7 @@ fn modes_json_follows_the_contract() {
     );
     assert!(model["total_mass_kg"].as_f64().unwrap() > 0.0);
     let modes = j["modes"].as_array().unwrap();
-    assert_eq!(modes.len(), 120);
+    assert_eq!(modes.len(), 320);
     for (i, m) in modes.iter().enumerate() {
         assert_eq!(m["index"].as_u64(), Some(i as u64 + 1));
         assert!(m["frequency_hz"].as_f64().is_some());

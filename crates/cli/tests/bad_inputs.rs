@@ -222,8 +222,8 @@ fn more_bad_values() {
 fn shipped_cases_print_the_modes_contract() {
     let cases = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
     for (file, n) in [
-        ("chongqing-pc-22m.toml", 120),
-        ("wuhu-composite-28.71m.toml", 120),
+        ("chongqing-pc-22m.toml", 200),
+        ("wuhu-composite-28.71m.toml", 320),
     ] {
         let out = Command::new(bin())
             .args(["modes", "--json"])

@@ -21,7 +21,7 @@ pub fn short_chongqing_toml() -> String {
             &format!("vehicle_file = \"{}/", vehicles.display()),
         )
         .replace("cars = 4", "cars = 1")
-        .replace("n_modes = 120", "n_modes = 20");
+        .replace("n_modes = 200", "n_modes = 20");
     assert!(out.contains("cars = 1") && out.contains("n_modes = 20"));
     out
 }
