@@ -131,6 +131,39 @@ fn sparse_solver_matches_the_dense_reference_on_a_coarse_bridge() {
 }
 
 #[test]
+fn many_modes_of_a_small_model_match_the_dense_reference() {
+    // The Wuhu span alone (656 free DOFs): 160 modes (Krylov–Schur; before
+    // the inverse-iteration refinement mode 2 came out with a residual of
+    // 1.2e-5 and the case was refused) and 400 (more than half the model:
+    // the dense path; faer's Krylov–Schur panicked there). Reference: the
+    // dense shift-inverted eigenproblem; every residual below the 1e-6
+    // acceptance limit.
+    for n in [160, 400] {
+        let mut sets = paper_structure().to_vec();
+        sets.push(("modal.n_modes", toml::Value::Integer(n)));
+        let (bridge, basis) = modes_of(&load_case(WUHU, &sets));
+        assert_eq!(basis.n_modes(), n as usize);
+        let dense = eigen::dense_shift_invert(
+            &bridge.model.k,
+            &bridge.model.m,
+            basis.n_modes(),
+            eigen::DEFAULT_SHIFT,
+        )
+        .unwrap();
+        for (j, w) in basis.omega_rad_s.iter().enumerate() {
+            let d = dense.eigenvalues[j];
+            assert!(
+                rel_diff(w * w, d) < 1e-9,
+                "{n} modes, mode {}: {} vs dense {d}",
+                j + 1,
+                w * w
+            );
+        }
+        assert!(basis.modes.iter().all(|m| m.residual < 1e-6));
+    }
+}
+
+#[test]
 fn results_are_bit_identical_run_to_run() {
     let case = load_case(WUHU, &[]);
     let (_, a) = modes_of(&case);

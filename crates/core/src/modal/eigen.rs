@@ -128,6 +128,11 @@ fn start_vector(n: usize) -> Mat<f64> {
 
 /// The `n_modes` lowest eigenpairs of K φ = λ M φ by shift-invert
 /// Krylov–Schur with shift `sigma` (rad²/s², < the lowest λ).
+///
+/// A pair still above the acceptance limit after the refinement (a cluster
+/// the Krylov space resolved poorly) makes the solve start again with more
+/// vectors than asked for (guard vectors, dropped afterwards), at most
+/// [`GUARD_ATTEMPTS`] times; a healthy solve is done once.
 pub fn lowest_modes(
     k: &SparseMatrix,
     m: &SparseMatrix,
@@ -139,22 +144,73 @@ pub fn lowest_modes(
     if nev == 0 {
         return Err(ModalError::NotConverged("the model has no free DOF".into()));
     }
-    // Krylov–Schur needs a search space smaller than the model; when the
-    // requested modes would fill it, the model is small enough for the
-    // dense solver.
     let shifted = add_scaled(k, m, -sigma);
     let chol = SparseCholesky::new(&shifted).map_err(|e| {
         ModalError::NotConverged(format!(
             "K − σM is not positive definite (σ = {sigma:.3e}): {e:?}; the mass matrix may be singular"
         ))
     })?;
-    if (2 * nev + 20).max(40) >= n {
-        let mut pairs = dense_shift_invert(k, m, nev, sigma)?;
-        refine(k, m, &chol, &mut pairs);
-        return Ok(pairs);
+    let mut search = nev;
+    let mut attempt = 0;
+    loop {
+        // Krylov–Schur needs a search space smaller than the model; when
+        // the requested modes would fill it, the model is small enough for
+        // the dense solver.
+        let solved = if (2 * search + 20).max(40) >= n {
+            dense_shift_invert(k, m, search.min(n), sigma)
+        } else {
+            krylov_schur(k, m, &chol, search)
+        };
+        // A Krylov block whose Ritz vectors of a tight cluster came out
+        // linearly dependent (ΦᵀMΦ singular in the projection) is, like an
+        // inaccurate pair, solved again with guard vectors.
+        let mut pairs = match solved {
+            Ok(p) => p,
+            Err(e) if attempt == GUARD_ATTEMPTS || search >= n => return Err(e),
+            Err(_) => {
+                attempt += 1;
+                search = (search + (nev / 4).max(20)).min(n);
+                continue;
+            }
+        };
+        let pairs = {
+            pairs = truncate(pairs, nev);
+            refine(k, m, &chol, &mut pairs);
+            pairs
+        };
+        let worst = pairs.residuals.iter().copied().fold(0.0f64, f64::max);
+        if worst <= super::RESIDUAL_LIMIT || attempt == GUARD_ATTEMPTS || search >= n {
+            return Ok(pairs);
+        }
+        attempt += 1;
+        search = (search + (nev / 4).max(20)).min(n);
     }
+}
+
+/// How many times [`lowest_modes`] starts again with guard vectors.
+pub const GUARD_ATTEMPTS: usize = 2;
+
+/// The first `p` pairs of `pairs`.
+fn truncate(mut pairs: EigenPairs, p: usize) -> EigenPairs {
+    if pairs.eigenvalues.len() > p {
+        pairs.eigenvalues.truncate(p);
+        pairs.residuals.truncate(p);
+        pairs.vectors = pairs.vectors.subcols(0, p).to_owned();
+    }
+    pairs
+}
+
+/// `nev` pairs from faer's Krylov–Schur on the shift-inverted operator of
+/// `chol` (K − σM) and `m`, then the Rayleigh–Ritz projection on K, M.
+fn krylov_schur(
+    k: &SparseMatrix,
+    m: &SparseMatrix,
+    chol: &SparseCholesky,
+    nev: usize,
+) -> Result<EigenPairs, ModalError> {
+    let n = m.nrows();
     let op = ShiftInvert {
-        chol: &chol,
+        chol,
         m,
         fwd: chol.perm_fwd(),
     };
@@ -213,9 +269,7 @@ pub fn lowest_modes(
             phi[(*f, j)] = vecs[(i, j)];
         }
     }
-    let mut pairs = rayleigh_ritz(k, m, phi)?;
-    refine(k, m, &chol, &mut pairs);
-    Ok(pairs)
+    rayleigh_ritz(k, m, phi)
 }
 
 /// Inverse iteration on each pair whose residual is above [`REFINE_ABOVE`]:

@@ -317,7 +317,8 @@ spans = [2]
             ),
             ("[bridge.approach]\nspans_per_end = 11\n", "from 0 to 10"),
         ] {
-            let e = Case::from_toml_str(&viaduct(extra), "t.toml", ".").unwrap_err();
+            let text = viaduct(extra).replace("[7.0, 8.0, 9.0, 10.0]", "[7.0]");
+            let e = Case::from_toml_str(&text, "t.toml", ".").unwrap_err();
             let s = e.to_string();
             assert!(
                 s.contains("bridge.approach.spans_per_end") && s.contains(needle),
