@@ -7,10 +7,24 @@ layer wraps (use those: ``monorail_vbi.run``, ``monorail_vbi.sperling``, …).
 
 import os
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Optional, Tuple, Union
+from typing import Any, Iterable, Mapping, Optional, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
+
+__all__ = [
+    "__version__",
+    "CaseError",
+    "Case",
+    "Grid",
+    "sweep_rows",
+    "modes",
+    "run",
+    "write_run_log",
+    "sperling",
+    "iso2631",
+    "comfort_csv",
+]
 
 __version__: str
 
@@ -36,6 +50,7 @@ class CaseError(ValueError):
     path: Optional[str]
     detail: str
 
+@final
 class Case:
     """A validated case: the typed spec and its resolved TOML tree
     (``train.vehicle_file`` inlined as ``[vehicle]``, data-file paths made
@@ -46,7 +61,7 @@ class Case:
     ``Case(text, label, base_dir)`` is :meth:`from_toml_str`.
     """
 
-    def __init__(self, text: str, label: str = "<string>", base_dir: Optional[_Path] = None) -> None: ...
+    def __new__(cls, text: str, label: str = "<string>", base_dir: Optional[_Path] = None) -> "Case": ...
     @classmethod
     def from_toml(cls, path: _Path) -> "Case":
         """Reads, resolves and validates a case file; the path as given is the
@@ -67,17 +82,23 @@ class Case:
 
         Values are Python bool, int, float, str, lists and dicts (numpy
         scalars and arrays too). Overrides apply to the case as written, so
-        overriding ``train.vehicle_file`` re-reads the vehicle. Raises
-        :class:`CaseError` naming the key (unknown key with a suggestion,
-        wrong type, value out of range)."""
+        overriding ``train.vehicle_file`` re-reads the vehicle. Tyres and
+        suspension elements are addressed by name or group:
+        ``vehicle.tyres.guide_front.preload_n``,
+        ``vehicle.tyres.running.stiffness_n_per_m`` (every running tyre),
+        ``vehicle.connections.air_spring.stiffness_n_per_m.y``; a name holds
+        over a group. Raises :class:`CaseError` naming the key (unknown key
+        or vehicle part with a suggestion, wrong type, value out of range)."""
         ...
     def to_toml(self) -> str:
         """The resolved case as self-contained TOML text
         (``Case.from_toml_str(case.to_toml())`` is the same case)."""
         ...
     def get(self, path: str) -> Any:
-        """The value at a dotted key path of the resolved case (``None`` when
-        the case does not set it; defaults are not filled in)."""
+        """The value at a dotted key path of the resolved case, a vehicle
+        part by its name (``vehicle.tyres.guide_front.preload_n``); ``None``
+        when the case does not set it or a group selects several entries
+        (defaults are not filled in)."""
         ...
     @property
     def input_hash(self) -> str:
@@ -97,7 +118,7 @@ class Case:
         """The case title (may be empty)."""
         ...
     def __reduce__(self) -> Tuple[Any, Tuple[str, str, Path]]: ...
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other: object, /) -> bool:
         """Same resolved tree, label and base directory."""
         ...
     def __hash__(self) -> int: ...
@@ -122,7 +143,12 @@ def sperling(acc: npt.NDArray[np.float64], fs_hz: float, direction_name: str) ->
     """Sperling index as JSON (see ``monorail_vbi.sperling``)."""
     ...
 
-def iso2631(acc: npt.NDArray[np.float64], fs_hz: float, weighting_name: str) -> str:
+def iso2631(
+    acc: npt.NDArray[np.float64],
+    fs_hz: float,
+    weighting_name: str,
+    window: Optional[Tuple[int, int]] = None,
+) -> str:
     """ISO 2631-1 evaluation as JSON (see ``monorail_vbi.iso2631``)."""
     ...
 
@@ -130,6 +156,7 @@ def comfort_csv(path: _Path, direction_name: str) -> str:
     """Comfort indices of a CSV file as JSON (see ``monorail_vbi.comfort_csv``)."""
     ...
 
+@final
 class Grid:
     """A parsed sweep grid: the base case and the axes (``docs/sweeps.md``).
 
@@ -138,13 +165,13 @@ class Grid:
     ``Grid(text, label, base_dir, base_case)`` is :meth:`from_toml_str`.
     """
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         text: str,
         label: str = "<string>",
         base_dir: Optional[_Path] = None,
         base_case: Optional[Case] = None,
-    ) -> None: ...
+    ) -> "Grid": ...
     @classmethod
     def from_toml(cls, path: _Path) -> "Grid":
         """Reads a grid file; its ``base_case`` is read relative to it.

@@ -109,8 +109,13 @@ def test_arrays_have_the_documented_shapes_and_dtypes(short_result):
     assert len(car.dof_names) == 13  # seed 003: 13-DOF single-axle car
     assert car.body_point_names[0] == "centre"
     cs = r.indices["cars"][0]
-    assert cs["body_acc_vertical_max_abs_mps2"] == np.abs(car.body_acc_vertical_mps2[:, 0]).max()
-    assert cs["tyre_force_min_n"] == car.tyre_force_n.min()
+    # The car indices are judged while the car is on the bridge
+    # (output.car_window = "bridge"): a strict part of the record here.
+    w = car.window
+    assert 0 < w.start < w.stop < n and w.stop - w.start == cs["window"]["samples"]
+    assert r.time_s[w.start] == cs["window"]["t_start_s"] and r.time_s[w.stop - 1] == cs["window"]["t_end_s"]
+    assert cs["body_acc_vertical_max_abs_mps2"] == np.abs(car.body_acc_vertical_mps2[w, 0]).max()
+    assert cs["tyre_force_min_n"] == car.tyre_force_n[w].min()
     np.testing.assert_array_equal(car.dof("body.z"), car.dof_disp[:, car.dof_names.index("body.z")])
     # Statics: positions x points.
     st = r.statics

@@ -1,6 +1,7 @@
 //! Top-level error of the core crate: one variant per layer.
 
 use crate::case::CaseError;
+use crate::sweep::SweepError;
 
 /// Any error the engine reports. Bad input is always [`Error::Case`]; the CLI
 /// maps it to exit status 2.
@@ -19,9 +20,10 @@ pub enum Error {
     /// The vehicle or train cannot be assembled.
     #[error(transparent)]
     Vehicle(#[from] crate::vehicle::VehicleError),
-    /// The irregularity profile cannot be generated.
+    /// The irregularity profile cannot be generated (a measured file that
+    /// cannot be used is [`Error::Case`] instead).
     #[error(transparent)]
-    Irregularity(#[from] crate::irregularity::IrregularityError),
+    Irregularity(crate::irregularity::IrregularityError),
     /// The time integration failed (divergence, singular step matrix).
     #[error(transparent)]
     Sim(#[from] crate::integrate::SimError),
@@ -33,20 +35,85 @@ pub enum Error {
     Output(#[from] crate::io::OutputError),
     /// A sweep cannot run (grid, output directory).
     #[error(transparent)]
-    Sweep(#[from] crate::sweep::SweepError),
+    Sweep(#[from] SweepError),
+}
+
+/// How a failure ends the process: the one place that decides the exit
+/// status of the front ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExitStatus {
+    /// A computation or an output failed: 1.
+    Failure,
+    /// The user's input is bad (case, vehicle, grid, CSV, arguments): 2.
+    BadInput,
+    /// Stopped by a signal before the work was done: 130 (as for SIGINT).
+    Interrupted,
+}
+
+impl ExitStatus {
+    /// The process exit code.
+    pub fn code(self) -> u8 {
+        match self {
+            ExitStatus::Failure => 1,
+            ExitStatus::BadInput => 2,
+            ExitStatus::Interrupted => 130,
+        }
+    }
 }
 
 impl Error {
+    /// The exit status this error ends the process with.
+    pub fn exit_status(&self) -> ExitStatus {
+        match self {
+            Error::Case(_) => ExitStatus::BadInput,
+            Error::Sweep(SweepError::Interrupted { .. }) => ExitStatus::Interrupted,
+            Error::Sweep(e) if e.is_input_error() => ExitStatus::BadInput,
+            _ => ExitStatus::Failure,
+        }
+    }
+
     /// Whether the error is the user's input (exit status 2) rather than a
     /// failure of the computation.
     pub fn is_input_error(&self) -> bool {
-        match self {
-            Error::Case(_) => true,
-            Error::Sweep(e) => e.is_input_error(),
-            _ => false,
+        self.exit_status() == ExitStatus::BadInput
+    }
+}
+
+impl From<crate::irregularity::IrregularityError> for Error {
+    /// A measured profile file is the user's input: a case error.
+    fn from(e: crate::irregularity::IrregularityError) -> Self {
+        use crate::irregularity::IrregularityError;
+        match e {
+            IrregularityError::Measured(m) => Error::Case(m.into()),
+            other => Error::Irregularity(other),
         }
     }
 }
 
 /// Result with the core [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exit_status_is_2_for_input_130_for_a_stop_and_1_otherwise() {
+        let case = Error::from(CaseError::invalid("c.toml", "train.speed_kmh", -1, "> 0"));
+        assert_eq!(case.exit_status().code(), 2);
+        let out_dir = Error::from(SweepError::OutDir {
+            path: "out".into(),
+            reason: "already holds a sweep".into(),
+        });
+        assert_eq!(out_dir.exit_status().code(), 2);
+        let stopped = Error::from(SweepError::Interrupted {
+            pending: 3,
+            total: 12,
+        });
+        assert_eq!(stopped.exit_status(), ExitStatus::Interrupted);
+        assert_eq!(stopped.exit_status().code(), 130);
+        let diverged = Error::from(crate::integrate::SimError::Singular { t_s: 0.5 });
+        assert_eq!(diverged.exit_status().code(), 1);
+        assert!(case.is_input_error() && !stopped.is_input_error());
+    }
+}

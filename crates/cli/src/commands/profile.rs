@@ -1,7 +1,7 @@
 //! `monorail-vbi profile CASE --out profile.csv [--x-start-m X] [--length-m L] [--dx-m D]`:
 //! writes the irregularity profiles the train will run over.
 
-use super::UsageError;
+use super::{CliError, UsageError};
 use monorail_vbi_core::Error;
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::io::atomic::AtomicFile;
@@ -24,6 +24,8 @@ pub struct Args {
     /// grid); one without, or with an option given, a preview range: from
     /// −100 m (the bridge with 100 m on either side; with method
     /// "trig-series" the same values as the run's on shared nodes).
+    // The doc comment is clap's help text: its brackets are literal.
+    #[allow(rustdoc::broken_intra_doc_links)]
     #[arg(long, allow_hyphen_values = true)]
     pub x_start_m: Option<f64>,
     /// Length of the range, m. Default: total bridge length (sum of
@@ -37,7 +39,7 @@ pub struct Args {
 }
 
 /// Runs `profile`.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args) -> super::CliResult {
     let case = Case::from_file(&args.case)?;
     let spec = case.spec();
     // With a train and no range given: exactly the profiles `run` uses (its
@@ -51,7 +53,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let p = monorail_vbi_core::simulate::prepare::Prepared::new(&case)?;
         return write_and_report(&args.out, &p.profiles, "the run's window");
     }
-    let (x0_default, x1_default) = irregularity::preview_range_m(spec.bridge.total_length_m());
+    let (x0_default, x1_default) = irregularity::preview_range_m(spec.track_length_m());
     let x0 = args.x_start_m.unwrap_or(x0_default);
     let length = args.length_m.unwrap_or(x1_default - x0_default);
     let dx = args
@@ -70,14 +72,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .irregularity
         .generate(x0, x0 + length, dx)
         .map_err(|e| match e {
-            Error::Irregularity(e) => anyhow::Error::from(UsageError(e.to_string())),
-            other => anyhow::Error::from(other),
+            Error::Irregularity(e) => CliError::from(UsageError(e.to_string())),
+            other => CliError::from(other),
         })?;
     write_and_report(&args.out, &set, "a preview range")
 }
 
 /// Writes `set` to `out` and prints its grid and per-path statistics.
-fn write_and_report(out: &Path, set: &irregularity::ProfileSet, range: &str) -> anyhow::Result<()> {
+fn write_and_report(out: &Path, set: &irregularity::ProfileSet, range: &str) -> super::CliResult {
     write_atomically(out, |w| set.write_csv(w))?;
     let g = set.grid();
     println!(
@@ -114,13 +116,13 @@ fn write_and_report(out: &Path, set: &irregularity::ProfileSet, range: &str) -> 
 fn write_atomically(
     out: &Path,
     write: impl FnOnce(&mut AtomicFile) -> std::io::Result<()>,
-) -> anyhow::Result<()> {
+) -> super::CliResult {
     if out.file_name().is_none() {
         return Err(UsageError(format!("--out {}: not a file name", out.display())).into());
     }
     let mut file = AtomicFile::create(out)?;
     if let Err(e) = write(&mut file) {
-        anyhow::bail!("cannot write {}: {e}", out.display());
+        return Err(anyhow::anyhow!("cannot write {}: {e}", out.display()).into());
     }
     file.commit_synced()?;
     Ok(())

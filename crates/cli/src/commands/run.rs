@@ -31,6 +31,8 @@ pub struct Args {
     pub file: PathBuf,
     /// Override a key by its dotted path, e.g. `--set train.speed_kmh=80`
     /// (the value is TOML: numbers, "strings" or bare words, [arrays]).
+    // The doc comment is clap's help text: its brackets are literal.
+    #[allow(rustdoc::broken_intra_doc_links)]
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
     /// Directory for summary.json and run.mcap (created if missing).
@@ -62,7 +64,7 @@ pub fn parse_sets(sets: &[String]) -> Result<Vec<(String, toml::Value)>, UsageEr
 }
 
 /// Runs `run`.
-pub fn run(args: Args) -> anyhow::Result<()> {
+pub fn run(args: Args) -> super::CliResult {
     let sets = parse_sets(&args.set)?;
     if !(args.mcap_rate_hz > 0.0 && args.mcap_rate_hz.is_finite()) {
         return Err(UsageError(format!(
@@ -99,7 +101,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         write_summary(&dir.join("summary.json"), &out.summary)?;
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&out.summary)?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&out.summary).map_err(anyhow::Error::from)?
+        );
     } else {
         print!("{}", headline(&out.summary));
         println!();
@@ -151,65 +156,78 @@ pub fn headline(s: &Summary) -> String {
         "{} cars at {} km/h, {} model, {} modes, dt = {} s, {} steps ({:.2} s)\n\n",
         s.cars_count, s.speed_kmh, s.fidelity, s.n_modes, s.dt_s, s.n_steps, s.duration_s
     ));
-    t.push_str(&format!(
-        "deck accelerations a_z, a_y low-pass filtered at {:.1} Hz (raw peaks in summary.json)\n",
-        s.bridge_acceleration_cutoff_hz
-    ));
-    let mut points = vec![
-        [
-            "beam",
-            "point",
-            "x [m]",
-            "w_dyn [mm]",
-            "w_stat [mm]",
-            "v_dyn [mm]",
-            "a_z [m/s²]",
-            "a_y [m/s²]",
-            "impact",
-        ]
-        .map(str::to_string)
-        .to_vec(),
-    ];
-    // The deck accelerations judged against the limits: low-pass filtered
-    // (raw peaks are in summary.json).
-    for p in s.points.iter().filter(|p| p.point.ends_with("-mid")) {
-        points.push(vec![
-            p.beam.to_string(),
-            p.point.clone(),
-            format!("{:.2}", p.x_m),
-            format!("{:.3}", p.disp_vertical_max_abs_m * 1e3),
-            format!("{:.3}", p.static_disp_vertical_max_abs_m * 1e3),
-            format!("{:.3}", p.disp_lateral_max_abs_m * 1e3),
-            format!(
-                "{:.3}",
-                p.acc_vertical_filtered_max_abs_mps2
-                    .unwrap_or(p.acc_vertical_max_abs_mps2)
-            ),
-            format!(
-                "{:.3}",
-                p.acc_lateral_filtered_max_abs_mps2
-                    .unwrap_or(p.acc_lateral_max_abs_mps2)
-            ),
-            opt(p.impact_coefficient, 1.0, 3),
-        ]);
+    if s.track == "rigid" {
+        t.push_str("rigid track: no bridge, no bridge responses\n");
+    } else {
+        t.push_str(&format!(
+            "deck accelerations a_z, a_y low-pass filtered at {:.1} Hz (raw peaks in summary.json)\n",
+            s.bridge_acceleration_cutoff_hz
+        ));
+        let mut points = vec![
+            [
+                "beam",
+                "point",
+                "x [m]",
+                "w_dyn [mm]",
+                "w_stat [mm]",
+                "v_dyn [mm]",
+                "a_z [m/s²]",
+                "a_y [m/s²]",
+                "impact",
+            ]
+            .map(str::to_string)
+            .to_vec(),
+        ];
+        // The deck accelerations judged against the limits: low-pass filtered
+        // (raw peaks are in summary.json).
+        for p in s.points.iter().filter(|p| p.point.ends_with("-mid")) {
+            points.push(vec![
+                p.beam.to_string(),
+                p.point.clone(),
+                format!("{:.2}", p.x_m),
+                format!("{:.3}", p.disp_vertical_max_abs_m * 1e3),
+                format!("{:.3}", p.static_disp_vertical_max_abs_m * 1e3),
+                format!("{:.3}", p.disp_lateral_max_abs_m * 1e3),
+                format!(
+                    "{:.3}",
+                    p.acc_vertical_filtered_max_abs_mps2
+                        .unwrap_or(p.acc_vertical_max_abs_mps2)
+                ),
+                format!(
+                    "{:.3}",
+                    p.acc_lateral_filtered_max_abs_mps2
+                        .unwrap_or(p.acc_lateral_max_abs_mps2)
+                ),
+                opt(p.impact_coefficient, 1.0, 3),
+            ]);
+        }
+        t.push_str(
+            &fixed(&[
+                (L, 5),
+                (L, 8),
+                (R, 8),
+                (R, 11),
+                (R, 11),
+                (R, 11),
+                (R, 12),
+                (R, 12),
+                (R, 7),
+            ])
+            .render(&points),
+        );
     }
-    t.push_str(
-        &fixed(&[
-            (L, 5),
-            (L, 8),
-            (R, 8),
-            (R, 11),
-            (R, 11),
-            (R, 11),
-            (R, 12),
-            (R, 12),
-            (R, 7),
-        ])
-        .render(&points),
-    );
+    t.push('\n');
+    t.push_str(&match (s.car_window.x_start_m, s.car_window.x_end_m) {
+        (Some(x0), Some(x1)) => format!(
+            "car indices over each car's time on the {} (output.car_window = \"bridge\"): from its first tyre at x = {x0:.2} m to its last tyre off at x = {x1:.2} m\n",
+            if s.track == "rigid" { "judged rigid track" } else { "bridge" }
+        ),
+        _ => "car indices over the whole record (output.car_window = \"record\")\n".to_string(),
+    });
     let mut cars = vec![
         [
             "car",
+            "window [s]",
             "a_z [m/s²]",
             "a_y [m/s²]",
             "W_z vert",
@@ -221,8 +239,13 @@ pub fn headline(s: &Summary) -> String {
         .to_vec(),
     ];
     for c in &s.cars {
+        let window = match (c.window.t_start_s, c.window.t_end_s) {
+            (Some(a), Some(b)) => format!("{a:.3}–{b:.3}"),
+            _ => "(empty)".to_string(),
+        };
         cars.push(vec![
             c.car.clone(),
+            window,
             opt(c.body_acc_vertical_max_abs_mps2, 1.0, 3),
             opt(c.body_acc_lateral_max_abs_mps2, 1.0, 3),
             opt(c.sperling_vertical, 1.0, 3),
@@ -231,9 +254,18 @@ pub fn headline(s: &Summary) -> String {
             opt(c.wheel_load_reduction_max, 1.0, 3),
         ]);
     }
-    t.push('\n');
     t.push_str(
-        &fixed(&[(L, 6), (R, 12), (R, 12), (R, 10), (R, 10), (R, 12), (R, 8)]).render(&cars),
+        &fixed(&[
+            (L, 6),
+            (R, 13),
+            (R, 12),
+            (R, 12),
+            (R, 10),
+            (R, 10),
+            (R, 12),
+            (R, 8),
+        ])
+        .render(&cars),
     );
     t
 }

@@ -3,13 +3,16 @@
 
 use crate::case::solver::Fidelity;
 use crate::case::vehicle::DofName;
+use crate::indices::limits::{IndexKind, IndexValue};
 use crate::io::OutputError;
 use crate::io::foxglove::{BeamGeometry, CarGeometry, CarPose, SceneBuilder, SceneStyle};
 use crate::io::mcap::{
     ChannelHandle, INDICES_TOPIC, LogOptions, LogSummary, McapLog, SCENE_TOPIC, Throttle,
     body_topic, bridge_topic, tyres_topic,
 };
-use crate::io::schema::{BodyDof, bridge_point_layout, tyre_forces_layout, vehicle_body_layout};
+use crate::io::schema::{
+    BodyDof, IndexRow, bridge_point_layout, tyre_forces_layout, vehicle_body_layout,
+};
 use crate::simulate::prepare::Prepared;
 use crate::simulate::record::{CarProbe, Frame, FrameSink};
 use crate::simulate::summary::Summary;
@@ -88,13 +91,27 @@ impl RunLog {
         opts: &RunLogOptions,
     ) -> Result<RunLog, crate::Error> {
         let mut log = McapLog::create(path, &LogOptions::default())?;
-        log.write_case(&p.case)?;
-        let indices = log.add_indices_channel(INDICES_TOPIC)?;
+        let case = &p.case;
+        log.write_case(
+            case.label(),
+            case.tree(),
+            &case.to_toml(),
+            &case.input_hash(),
+        )?;
+        let indices = log.add_indices_channel(INDICES_TOPIC, &index_kinds())?;
         let mut points = Vec::new();
         let mut cars = Vec::new();
         let mut scene = None;
         let mut beam_shapes: Vec<Vec<Vec<[f64; 3]>>> = Vec::new();
-        let geom = &p.bridge.track_beams[p.section.beam];
+        // Where the cars ride in the scene: on the beam's running surface,
+        // or on a rigid track along y = 0 with its running surface at z = 0.
+        let (beam_y_m, beam_z_m) = match &p.bridge {
+            Some(b) => {
+                let g = &b.track_beams[p.section.beam];
+                (g.y_m, g.z_axis_m + g.running_surface_height_m)
+            }
+            None => (0.0, 0.0),
+        };
         if opts.level == LogLevel::Full {
             let layout = bridge_point_layout();
             for pt in &p.points {
@@ -163,9 +180,23 @@ impl RunLog {
                     cg_z_m,
                 });
             }
-            // Scene: every track beam as a line through its axis nodes.
+            // Scene: every track beam as a line through its axis nodes (a
+            // rigid track as one straight line at its running surface).
             let mut beams = Vec::new();
-            for (b, g) in p.bridge.track_beams.iter().enumerate() {
+            if p.bridge.is_none() {
+                let (x0, x1) = p.bridge_x_m;
+                beams.push(BeamGeometry {
+                    id: "0".into(),
+                    nodes_m: vec![[x0, 0.0, 0.0], [x1, 0.0, 0.0]],
+                    width_m: 2.0 * p.section.half_width_m,
+                });
+                beam_shapes.push(vec![Vec::new(), Vec::new()]);
+            }
+            let track_beams = p
+                .bridge
+                .iter()
+                .flat_map(|m| m.track_beams.iter().map(move |g| (m, g)));
+            for (b, (bridge, g)) in track_beams.enumerate() {
                 let nodes: Vec<usize> = g
                     .spans
                     .iter()
@@ -174,7 +205,7 @@ impl RunLog {
                 let xyz: Vec<[f64; 3]> = nodes
                     .iter()
                     .map(|&n| {
-                        let v = p.bridge.model.nodes[n];
+                        let v = bridge.model.nodes[n];
                         [v.x, v.y, v.z]
                     })
                     .collect();
@@ -229,8 +260,8 @@ impl RunLog {
             beam_shapes,
             beam_disp,
             values: Vec::with_capacity(64),
-            beam_y_m: geom.y_m,
-            beam_z_m: geom.z_axis_m + geom.running_surface_height_m,
+            beam_y_m,
+            beam_z_m,
             last_t_ns: 0,
         })
     }
@@ -238,7 +269,8 @@ impl RunLog {
     /// Writes `/indices` and closes the file (atomically renamed into place).
     pub fn finish(mut self, summary: &Summary) -> Result<LogSummary, OutputError> {
         let t = self.last_t_ns;
-        self.log.write_indices(&self.indices, t, &summary.indices)?;
+        self.log
+            .write_indices(&self.indices, t, index_rows(&summary.indices))?;
         self.log.finish()
     }
 }
@@ -303,5 +335,62 @@ impl FrameSink for RunLog {
             self.log.write(ch, t, msg)?;
         }
         Ok(())
+    }
+}
+
+/// Every index kind by name: the values `/indices` allows for `kind`.
+pub(crate) fn index_kinds() -> Vec<serde_json::Value> {
+    IndexKind::ALL
+        .iter()
+        .filter_map(|k| serde_json::to_value(k).ok())
+        .collect()
+}
+
+/// The rows of the `/indices` message: the summary's indices as judged.
+pub(crate) fn index_rows(rows: &[IndexValue]) -> Vec<IndexRow<'_, IndexKind>> {
+    rows.iter()
+        .map(|r| IndexRow {
+            name: &r.name,
+            kind: r.kind,
+            value: r.value,
+            unit: r.unit,
+            limit: r.limit,
+            utilisation: r.utilisation,
+            pass: r.pass,
+            grade: r.grade,
+            source: &r.source,
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::schema::{IndicesMessage, indices_schema};
+
+    #[test]
+    fn indices_message_leaves_out_absent_and_non_finite_numbers() {
+        let limits = crate::indices::limits::Limits::defaults();
+        let rows = [
+            limits.judge(
+                IndexKind::BridgeVerticalDeflection,
+                "span1.mid",
+                0.03,
+                Some(22.0),
+            ),
+            limits.judge(IndexKind::ImpactCoefficient, "span1.mid", f64::NAN, None),
+        ];
+        let v = serde_json::to_value(IndicesMessage::new(2.0, index_rows(&rows))).unwrap();
+        // 30 mm > L/800 = 27.5 mm: one failure.
+        assert_eq!(v["n_fail"], 1);
+        assert_eq!(v["indices"][0]["kind"], "bridge_vertical_deflection");
+        assert_eq!(v["indices"][0]["pass"], false);
+        let second = v["indices"][1].as_object().unwrap();
+        for key in ["value", "limit", "utilisation", "pass"] {
+            assert!(!second.contains_key(key), "{key} should be left out");
+        }
+        let kinds = &indices_schema(&index_kinds())["properties"]["indices"]["items"]["properties"]
+            ["kind"]["enum"];
+        assert_eq!(kinds.as_array().unwrap().len(), IndexKind::ALL.len());
     }
 }

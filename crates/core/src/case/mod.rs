@@ -31,9 +31,12 @@ pub mod materials;
 pub mod modal;
 pub mod output;
 pub mod overrides;
+pub mod rigid_track;
 pub mod sections;
 pub mod solver;
-pub mod suggest;
+// "Did you mean" lives beneath every layer (a measured CSV's header uses it
+// too); the case format's modules reach it as `case::suggest`.
+pub use crate::suggest;
 pub mod train;
 pub mod validate;
 pub mod vehicle;
@@ -66,7 +69,12 @@ pub struct CaseSpec {
     #[serde(default)]
     pub sections: BTreeMap<String, sections::SectionSpec>,
     /// The bridge: spans, track beams, bearings, piers, cross-beams, mesh.
-    pub bridge: bridge::BridgeSpec,
+    /// A case has a bridge or a rigid track.
+    #[serde(default)]
+    pub bridge: Option<bridge::BridgeSpec>,
+    /// A rigid track instead of a bridge (vehicle-only runs).
+    #[serde(default)]
+    pub rigid_track: Option<rigid_track::RigidTrackSpec>,
     /// Modal reduction: modes to keep.
     #[serde(default)]
     pub modal: modal::ModalSpec,
@@ -98,6 +106,16 @@ fn default_schema_version() -> u32 {
 }
 
 impl CaseSpec {
+    /// Length of the judged track, m: the bridge's spans, or the rigid
+    /// track's `length_m`.
+    pub fn track_length_m(&self) -> f64 {
+        match (&self.bridge, &self.rigid_track) {
+            (Some(b), _) => b.total_length_m(),
+            (None, Some(r)) => r.length_m,
+            (None, None) => 0.0,
+        }
+    }
+
     /// Semantic checks that serde cannot express (ranges, references).
     pub fn validate(&self, v: &Validator<'_>) -> Result<(), CaseError> {
         v.check(
@@ -106,6 +124,24 @@ impl CaseSpec {
             self.schema_version,
             format!("this version of monorail-vbi reads schema_version = {SCHEMA_VERSION}"),
         )?;
+        match (&self.bridge, &self.rigid_track) {
+            (Some(_), Some(_)) => {
+                return Err(v.error(
+                    "rigid_track",
+                    "{…}",
+                    "a case has either a [bridge] or a [rigid_track], not both",
+                ));
+            }
+            (None, None) => {
+                return Err(CaseError::Type {
+                    file: v.file.to_string(),
+                    path: "bridge".into(),
+                    message: "this required table is missing: describe the bridge in [bridge], or give [rigid_track] (length_m) to run the cars on a rigid track".into(),
+                });
+            }
+            (None, Some(r)) => r.validate(v, "rigid_track")?,
+            (Some(_), None) => {}
+        }
         materials::validate(self, v)?;
         sections::validate(self, v)?;
         bridge::validate(self, v)?;
@@ -176,7 +212,9 @@ impl Case {
     }
 
     /// A copy with `overrides` (dotted key path, value) applied, re-validated.
-    /// Errors name the overridden key.
+    /// Errors name the overridden key. Vehicle parts are addressed by name or
+    /// group (`vehicle.tyres.guide.preload_n`); names are applied after
+    /// groups, so a name holds where both set a key ([`overrides::set_paths`]).
     pub fn with_overrides<'a>(
         &self,
         overrides: impl IntoIterator<Item = (&'a str, toml::Value)>,
@@ -184,11 +222,7 @@ impl Case {
         // Overrides apply to the tree as written, so that overriding an
         // include (`train.vehicle_file`) re-resolves it.
         let mut tree = self.raw.clone();
-        let mut applied = Vec::new();
-        for (path, value) in overrides {
-            overrides::set_path(&mut tree, path, value, &self.label)?;
-            applied.push(path.to_string());
-        }
+        let applied = overrides::set_paths(&mut tree, overrides, &self.label)?;
         let label = if applied.is_empty() {
             self.label.clone()
         } else {
@@ -208,9 +242,7 @@ impl Case {
         overrides: impl IntoIterator<Item = (&'a str, toml::Value)>,
     ) -> Result<String, CaseError> {
         let mut tree = self.raw.clone();
-        for (path, value) in overrides {
-            overrides::set_path(&mut tree, path, value, &self.label)?;
-        }
+        overrides::set_paths(&mut tree, overrides, &self.label)?;
         let tree = load::resolve_includes(tree, &self.label, &self.base_dir)?;
         Ok(load::hash_table(&tree))
     }

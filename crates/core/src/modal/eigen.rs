@@ -41,6 +41,23 @@ pub const REFINE_ABOVE: f64 = 1e-7;
 /// Most inverse-iteration steps of the refinement of one pair.
 const REFINE_STEPS: usize = 6;
 
+/// Largest model (free DOFs) the dense fallback of [`lowest_modes`] takes:
+/// its n × n matrices (a few copies, 8 bytes an entry) stay near 0.5 GB and
+/// the dense decomposition within about a minute.
+pub const DENSE_FALLBACK_MAX_DOFS: usize = 4000;
+
+/// Krylov subspace size for `nev` wanted pairs (faer's Krylov–Schur needs
+/// it strictly below the model size, else it panics).
+fn krylov_dim(nev: usize, n: usize) -> usize {
+    (2 * nev + 20).max(40).min(n)
+}
+
+/// The most pairs the sparse solver can be asked for on `n` free DOFs: the
+/// largest `nev` whose Krylov subspace stays below `n`.
+pub fn max_sparse_modes(n: usize) -> usize {
+    if n <= 41 { 0 } else { (n - 21) / 2 }
+}
+
 /// Default spectral shift σ = −(2π · 0.1 Hz)², rad²/s².
 pub const DEFAULT_SHIFT: f64 = -0.394_784_176_043_574_3;
 
@@ -129,10 +146,17 @@ fn start_vector(n: usize) -> Mat<f64> {
 /// The `n_modes` lowest eigenpairs of K φ = λ M φ by shift-invert
 /// Krylov–Schur with shift `sigma` (rad²/s², < the lowest λ).
 ///
-/// A pair still above the acceptance limit after the refinement (a cluster
-/// the Krylov space resolved poorly) makes the solve start again with more
-/// vectors than asked for (guard vectors, dropped afterwards), at most
-/// [`GUARD_ATTEMPTS`] times; a healthy solve is done once.
+/// One strategy for every request:
+/// - when the Krylov subspace for `n_modes` would span the whole model, the
+///   dense [`dense_shift_invert`] solves it (up to
+///   [`DENSE_FALLBACK_MAX_DOFS`]; beyond that, [`ModalError::TooManyModes`]);
+/// - every pair above [`REFINE_ABOVE`] is refined by inverse iteration;
+/// - a Krylov solve that leaves a pair above the acceptance limit, fails to
+///   converge or returns dependent Ritz vectors (a tight cluster) starts
+///   again with more vectors than asked for (guard vectors, dropped
+///   afterwards), at most [`GUARD_ATTEMPTS`] times, falling back to the
+///   dense solver once the guard vectors would fill the model. A healthy
+///   solve is done once.
 pub fn lowest_modes(
     k: &SparseMatrix,
     m: &SparseMatrix,
@@ -144,46 +168,50 @@ pub fn lowest_modes(
     if nev == 0 {
         return Err(ModalError::NotConverged("the model has no free DOF".into()));
     }
+    let dense_ok = n <= DENSE_FALLBACK_MAX_DOFS;
+    if krylov_dim(nev, n) >= n && !dense_ok {
+        return Err(ModalError::TooManyModes {
+            requested: nev,
+            n_free: n,
+            max_modes: max_sparse_modes(n),
+        });
+    }
     let shifted = add_scaled(k, m, -sigma);
     let chol = SparseCholesky::new(&shifted).map_err(|e| {
         ModalError::NotConverged(format!(
             "K − σM is not positive definite (σ = {sigma:.3e}): {e:?}; the mass matrix may be singular"
         ))
     })?;
+    // The most vectors a solve may use: the whole model densely, else the
+    // largest Krylov request.
+    let most = if dense_ok { n } else { max_sparse_modes(n) };
     let mut search = nev;
     let mut attempt = 0;
     loop {
-        // Krylov–Schur needs a search space smaller than the model; when
-        // the requested modes would fill it, the model is small enough for
-        // the dense solver.
-        let solved = if (2 * search + 20).max(40) >= n {
-            dense_shift_invert(k, m, search.min(n), sigma)
+        let dense = krylov_dim(search, n) >= n;
+        let solved = if dense {
+            dense_shift_invert(k, m, search, sigma)
         } else {
             krylov_schur(k, m, &chol, search)
         };
-        // A Krylov block whose Ritz vectors of a tight cluster came out
-        // linearly dependent (ΦᵀMΦ singular in the projection) is, like an
-        // inaccurate pair, solved again with guard vectors.
+        let next = (search + (nev / 4).max(20)).min(most);
+        let last = dense || attempt == GUARD_ATTEMPTS || next <= search;
         let mut pairs = match solved {
-            Ok(p) => p,
-            Err(e) if attempt == GUARD_ATTEMPTS || search >= n => return Err(e),
+            Ok(p) => truncate(p, nev),
+            Err(e) if last => return Err(e),
             Err(_) => {
                 attempt += 1;
-                search = (search + (nev / 4).max(20)).min(n);
+                search = next;
                 continue;
             }
         };
-        let pairs = {
-            pairs = truncate(pairs, nev);
-            refine(k, m, &chol, &mut pairs);
-            pairs
-        };
+        refine(k, m, &chol, &mut pairs);
         let worst = pairs.residuals.iter().copied().fold(0.0f64, f64::max);
-        if worst <= super::RESIDUAL_LIMIT || attempt == GUARD_ATTEMPTS || search >= n {
+        if worst <= super::RESIDUAL_LIMIT || last {
             return Ok(pairs);
         }
         attempt += 1;
-        search = (search + (nev / 4).max(20)).min(n);
+        search = next;
     }
 }
 
@@ -215,7 +243,7 @@ fn krylov_schur(
         fwd: chol.perm_fwd(),
     };
     let mut params = PartialEigenParams::default();
-    params.max_dim = (2 * nev + 20).max(40).min(n);
+    params.max_dim = krylov_dim(nev, n);
     params.min_dim = (nev + 10).min(params.max_dim);
     params.max_restarts = 1000;
     let v0 = start_vector(n);
@@ -254,10 +282,10 @@ fn krylov_schur(
         params,
     );
     if info.n_converged_eigen < nev {
-        return Err(ModalError::NotConverged(format!(
-            "{} of {nev} eigenpairs converged",
-            info.n_converged_eigen
-        )));
+        return Err(ModalError::PartlyConverged {
+            converged: info.n_converged_eigen,
+            wanted: nev,
+        });
     }
     // φ = Pᵀ L⁻ᵀ y.
     let fwd = &op.fwd;
@@ -582,6 +610,29 @@ mod tests {
                 assert!((g[(i, j)] - e).abs() < 1e-10, "({i},{j}) = {}", g[(i, j)]);
             }
         }
+    }
+
+    #[test]
+    fn many_modes_fall_back_to_the_dense_solver() {
+        // 16 elements: 94 free DOFs. 40 modes need a Krylov subspace of
+        // 100 ≥ 94, which made faer's Krylov–Schur panic.
+        let m = ss_beam(16, true);
+        let n = m.dofs.n_free();
+        assert!(krylov_dim(40, n) >= n, "{n} free DOFs");
+        let dense = dense_modes(&m.k, &m.m).unwrap();
+        for nev in [40, n] {
+            let p = lowest_modes(&m.k, &m.m, nev, DEFAULT_SHIFT).unwrap();
+            assert_eq!(p.eigenvalues.len(), nev);
+            for j in 0..nev {
+                let (a, b) = (p.eigenvalues[j], dense.eigenvalues[j]);
+                assert!((a - b).abs() <= 1e-8 * b, "mode {j}: {a} vs {b}");
+            }
+        }
+        // Just below the limit the sparse solver still runs.
+        let nev = max_sparse_modes(n);
+        assert!(krylov_dim(nev, n) < n);
+        let p = lowest_modes(&m.k, &m.m, nev, DEFAULT_SHIFT).unwrap();
+        assert_eq!(p.eigenvalues.len(), nev);
     }
 
     #[test]

@@ -34,6 +34,18 @@ pub enum SweepError {
         /// What went wrong.
         message: String,
     },
+    /// A case could not write its output (no space left, permission
+    /// denied, a removed directory): not a failure of the case, so the sweep
+    /// stops and the case stays pending; a plain `--resume` reruns it.
+    #[error(
+        "case {case_id}: the output cannot be written, the sweep stopped: {message} (fix the cause, e.g. free disk space, then --resume reruns the unfinished cases)"
+    )]
+    Environment {
+        /// The case that could not write.
+        case_id: String,
+        /// The I/O error, with its cause (e.g. "No space left on device").
+        message: String,
+    },
     /// The runner's columns clash with the sweep's own (`case_id`,
     /// `status`, `error`, an axis key).
     #[error("the runner's column `{name}` clashes with {with}")]
@@ -43,6 +55,14 @@ pub enum SweepError {
         /// What it clashes with.
         with: String,
     },
+    /// More worker threads asked for than [`super::MAX_JOBS`].
+    #[error("jobs = {jobs}: at most {max} worker threads (each case runs on one thread)")]
+    TooManyJobs {
+        /// Requested threads.
+        jobs: usize,
+        /// The limit.
+        max: usize,
+    },
     /// The thread pool cannot be built.
     #[error("cannot start {jobs} worker threads: {message}")]
     Pool {
@@ -50,6 +70,15 @@ pub enum SweepError {
         jobs: usize,
         /// The operating system's message.
         message: String,
+    },
+    /// The sweep was stopped (Ctrl-C, SIGTERM) before every case ran; the
+    /// finished cases are kept and `--resume` continues.
+    #[error("stopped: {pending} of {total} cases did not run; continue with --resume")]
+    Interrupted {
+        /// Cases not run.
+        pending: usize,
+        /// Cases in the shard.
+        total: usize,
     },
 }
 
@@ -104,7 +133,10 @@ impl SweepError {
     pub fn is_input_error(&self) -> bool {
         matches!(
             self,
-            SweepError::Grid(_) | SweepError::Point(_) | SweepError::OutDir { .. }
+            SweepError::Grid(_)
+                | SweepError::Point(_)
+                | SweepError::OutDir { .. }
+                | SweepError::TooManyJobs { .. }
         )
     }
 

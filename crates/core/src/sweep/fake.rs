@@ -77,7 +77,12 @@ impl FakeRunner {
 
     fn write_mcap(case: &Case, req: &McapRequest, x: f64) -> Result<(), crate::Error> {
         let mut log = McapLog::create(&req.path, &LogOptions::default())?;
-        log.write_case(case)?;
+        log.write_case(
+            case.label(),
+            case.tree(),
+            &case.to_toml(),
+            &case.input_hash(),
+        )?;
         let layout = FlatLayout::new(
             "monorail_vbi.FakeSignal",
             "Test-only signal of the sweep's fake runner",
@@ -144,7 +149,7 @@ impl CaseRunner for FakeRunner {
         }
         let mut row = CaseRow::new();
         row.push(COLUMNS[0], spec.train.as_ref().map(|t| t.speed_m_per_s()));
-        row.push(COLUMNS[1], spec.bridge.spans_m.iter().sum::<f64>());
+        row.push(COLUMNS[1], spec.track_length_m());
         row.push(
             COLUMNS[2],
             get_path(case.tree(), "irregularity.seed").and_then(toml::Value::as_integer),
