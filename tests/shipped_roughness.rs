@@ -34,9 +34,12 @@ fn car_max(
     s.cars.iter().filter_map(f).fold(0.0, f64::max)
 }
 
+/// Deck peaks: vertical and lateral acceleration, m/s², impact coefficient.
+type Deck = (f64, f64, f64);
+
 /// The judged deck peaks of beam 0 (the train's beam): filtered vertical and
 /// lateral acceleration over its points, and the largest impact coefficient.
-fn deck(s: &Summary) -> (f64, f64, f64) {
+fn deck(s: &Summary) -> Deck {
     let pts = s.points.iter().filter(|p| p.beam == 0);
     let (mut av, mut al, mut mu) = (0.0f64, 0.0f64, 0.0f64);
     for p in pts {
@@ -149,7 +152,7 @@ fn every_shipped_case_is_covered() {
 /// modes (the orderings are tested, not the levels: the deck peaks are
 /// within 6 % of the case's 320 modes) and `sets`: (smooth deck, mean of
 /// the rough decks, smallest rough deck).
-fn wuhu_monte_carlo(sets: &[(&str, &str)]) -> ((f64, f64, f64), (f64, f64, f64), (f64, f64, f64)) {
+fn wuhu_monte_carlo(sets: &[(&str, &str)]) -> (Deck, Deck, Deck) {
     let rel = "wuhu-composite-28.71m.toml";
     let mut base = vec![("train.cars", "2"), ("modal.n_modes", "120")];
     base.extend_from_slice(sets);
@@ -157,7 +160,7 @@ fn wuhu_monte_carlo(sets: &[(&str, &str)]) -> ((f64, f64, f64), (f64, f64, f64),
     smooth_sets.push(SMOOTH);
     let smooth = deck(&run(rel, &smooth_sets).summary);
     let seeds = ["1", "2", "3"];
-    let rough: Vec<(f64, f64, f64)> = seeds
+    let rough: Vec<Deck> = seeds
         .iter()
         .map(|s| {
             let mut r = base.clone();

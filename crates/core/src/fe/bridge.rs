@@ -700,14 +700,14 @@ mod tests {
             C30,
         );
         let solid = rectangle(0.85, 1.5);
-        let mut input = BridgeInput::simple_span(l, bx.clone(), 0.425, 0.75, 0.5);
+        let mut input = BridgeInput::simple_span(l, bx, 0.425, 0.75, 0.5);
         // Middle ones 0.5 m thick at the quarter points and mid-span, end
         // ones 1.2 m thick from each end.
         input.diaphragms = vec![
             Diaphragms {
                 span_fractions: vec![0.25, 0.5, 0.75],
                 kind: DiaphragmKind::Segment {
-                    section: solid.clone(),
+                    section: solid,
                     thickness_m: 0.5,
                 },
                 spans: None,
@@ -715,7 +715,7 @@ mod tests {
             Diaphragms {
                 span_fractions: vec![0.0, 1.0],
                 kind: DiaphragmKind::Segment {
-                    section: solid.clone(),
+                    section: solid,
                     thickness_m: 1.2,
                 },
                 spans: None,
@@ -748,8 +748,7 @@ mod tests {
         assert!((got / exact - 1.0).abs() < 1e-9, "{got} vs {exact}");
         // Stiffer than the box alone, by the share the segments carry.
         let plain = {
-            let b = BridgeModel::build(&BridgeInput::simple_span(l, bx.clone(), 0.425, 0.75, 0.5))
-                .unwrap();
+            let b = BridgeModel::build(&BridgeInput::simple_span(l, bx, 0.425, 0.75, 0.5)).unwrap();
             let n = b.track_beams[0].spans[0].nodes[b.track_beams[0].spans[0].nodes.len() / 2];
             let mut f = vec![0.0; b.n_full()];
             f[6 * n + 2] = -p;

@@ -328,7 +328,7 @@ fn refine(k: &SparseMatrix, m: &SparseMatrix, chol: &SparseCholesky, pairs: &mut
             mat_vec(k, &x, &mut kx);
             let xmx: f64 = x.iter().zip(&mx).map(|(a, b)| a * b).sum();
             let xkx: f64 = x.iter().zip(&kx).map(|(a, b)| a * b).sum();
-            if !(xmx > 0.0) {
+            if xmx.is_nan() || xmx <= 0.0 {
                 break;
             }
             let (s, lambda) = (xmx.sqrt().recip(), xkx / xmx);
@@ -341,7 +341,7 @@ fn refine(k: &SparseMatrix, m: &SparseMatrix, chol: &SparseCholesky, pairs: &mut
                 *c *= s;
             }
             let r = residual(&kx, &mx, &x, lambda, k_norm);
-            if !(r < pairs.residuals[j]) {
+            if r.is_nan() || r >= pairs.residuals[j] {
                 break;
             }
             for (i, v) in x.iter().enumerate() {
