@@ -157,10 +157,13 @@ fn bridge_window_is_the_car_on_the_bridge_and_record_is_everything() {
     // Tyre extent of the car from its file: bogies at ±4.8 m, guide tyres
     // 1.25 m either side (seed001_double_axle_15dof.toml). At t = 0 the
     // front tyre is `approach_m` before the bridge (x = 0); the bridge ends
-    // at 3 × 22 m.
+    // at 3 × 22 m. `approach_m` runs to the first *modelled* span: the case
+    // models one 22 m approach span before the judged ones, which the
+    // window leaves out.
     let spread = 2.0 * (4.8 + 1.25);
-    let t_on = APPROACH_M / v;
-    let t_off = (APPROACH_M + spread + 66.0) / v;
+    let approach_span = 22.0;
+    let t_on = (APPROACH_M + approach_span) / v;
+    let t_off = (APPROACH_M + approach_span + spread + 66.0) / v;
     let first = r.time_s.iter().position(|&t| t >= t_on).unwrap();
     let last = r.time_s.iter().rposition(|&t| t <= t_off).unwrap();
     let samples = first..last + 1;

@@ -21,5 +21,7 @@ mod irregularity;
 mod mcap_samples;
 mod modal_shipped_cases;
 mod rigid_track_runs;
+mod shipped_roughness;
+mod shipped_statics;
 mod study_grids;
 mod vehicle;

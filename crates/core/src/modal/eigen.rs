@@ -33,6 +33,14 @@ use faer::{Mat, MatMut, MatRef, Par, Side};
 /// rigid in the residual: ‖Kφ − λMφ‖ / max(‖Kφ‖, 10⁻⁸ ‖K‖₁ ‖φ‖).
 pub const RIGID_FLOOR: f64 = 1e-8;
 
+/// Relative residual above which a Krylov–Schur pair is refined by inverse
+/// iteration (well below the acceptance limit of the modal
+/// analysis, so that a healthy solve is left as it is).
+pub const REFINE_ABOVE: f64 = 1e-7;
+
+/// Most inverse-iteration steps of the refinement of one pair.
+const REFINE_STEPS: usize = 6;
+
 /// Largest model (free DOFs) the dense fallback of [`lowest_modes`] takes:
 /// its n × n matrices (a few copies, 8 bytes an entry) stay near 0.5 GB and
 /// the dense decomposition within about a minute.
@@ -136,10 +144,19 @@ fn start_vector(n: usize) -> Mat<f64> {
 }
 
 /// The `n_modes` lowest eigenpairs of K φ = λ M φ by shift-invert
-/// Krylov–Schur with shift `sigma` (rad²/s², < the lowest λ). When so many
-/// pairs are asked for that the Krylov subspace would span the whole model,
-/// the dense [`dense_shift_invert`] solves it instead (up to
-/// [`DENSE_FALLBACK_MAX_DOFS`]); beyond that, [`ModalError::TooManyModes`].
+/// Krylov–Schur with shift `sigma` (rad²/s², < the lowest λ).
+///
+/// One strategy for every request:
+/// - when the Krylov subspace for `n_modes` would span the whole model, the
+///   dense [`dense_shift_invert`] solves it (up to
+///   [`DENSE_FALLBACK_MAX_DOFS`]; beyond that, [`ModalError::TooManyModes`]);
+/// - every pair above [`REFINE_ABOVE`] is refined by inverse iteration;
+/// - a Krylov solve that leaves a pair above the acceptance limit, fails to
+///   converge or returns dependent Ritz vectors (a tight cluster) starts
+///   again with more vectors than asked for (guard vectors, dropped
+///   afterwards), at most [`GUARD_ATTEMPTS`] times, falling back to the
+///   dense solver once the guard vectors would fill the model. A healthy
+///   solve is done once.
 pub fn lowest_modes(
     k: &SparseMatrix,
     m: &SparseMatrix,
@@ -151,10 +168,8 @@ pub fn lowest_modes(
     if nev == 0 {
         return Err(ModalError::NotConverged("the model has no free DOF".into()));
     }
-    if krylov_dim(nev, n) >= n {
-        if n <= DENSE_FALLBACK_MAX_DOFS {
-            return dense_shift_invert(k, m, nev, sigma);
-        }
+    let dense_ok = n <= DENSE_FALLBACK_MAX_DOFS;
+    if krylov_dim(nev, n) >= n && !dense_ok {
         return Err(ModalError::TooManyModes {
             requested: nev,
             n_free: n,
@@ -167,8 +182,63 @@ pub fn lowest_modes(
             "K − σM is not positive definite (σ = {sigma:.3e}): {e:?}; the mass matrix may be singular"
         ))
     })?;
+    // The most vectors a solve may use: the whole model densely, else the
+    // largest Krylov request.
+    let most = if dense_ok { n } else { max_sparse_modes(n) };
+    let mut search = nev;
+    let mut attempt = 0;
+    loop {
+        let dense = krylov_dim(search, n) >= n;
+        let solved = if dense {
+            dense_shift_invert(k, m, search, sigma)
+        } else {
+            krylov_schur(k, m, &chol, search)
+        };
+        let next = (search + (nev / 4).max(20)).min(most);
+        let last = dense || attempt == GUARD_ATTEMPTS || next <= search;
+        let mut pairs = match solved {
+            Ok(p) => truncate(p, nev),
+            Err(e) if last => return Err(e),
+            Err(_) => {
+                attempt += 1;
+                search = next;
+                continue;
+            }
+        };
+        refine(k, m, &chol, &mut pairs);
+        let worst = pairs.residuals.iter().copied().fold(0.0f64, f64::max);
+        if worst <= super::RESIDUAL_LIMIT || last {
+            return Ok(pairs);
+        }
+        attempt += 1;
+        search = next;
+    }
+}
+
+/// How many times [`lowest_modes`] starts again with guard vectors.
+pub const GUARD_ATTEMPTS: usize = 2;
+
+/// The first `p` pairs of `pairs`.
+fn truncate(mut pairs: EigenPairs, p: usize) -> EigenPairs {
+    if pairs.eigenvalues.len() > p {
+        pairs.eigenvalues.truncate(p);
+        pairs.residuals.truncate(p);
+        pairs.vectors = pairs.vectors.subcols(0, p).to_owned();
+    }
+    pairs
+}
+
+/// `nev` pairs from faer's Krylov–Schur on the shift-inverted operator of
+/// `chol` (K − σM) and `m`, then the Rayleigh–Ritz projection on K, M.
+fn krylov_schur(
+    k: &SparseMatrix,
+    m: &SparseMatrix,
+    chol: &SparseCholesky,
+    nev: usize,
+) -> Result<EigenPairs, ModalError> {
+    let n = m.nrows();
     let op = ShiftInvert {
-        chol: &chol,
+        chol,
         m,
         fwd: chol.perm_fwd(),
     };
@@ -230,6 +300,83 @@ pub fn lowest_modes(
     rayleigh_ritz(k, m, phi)
 }
 
+/// Inverse iteration on each pair whose residual is above [`REFINE_ABOVE`]:
+/// x ← (K − σM)⁻¹ M φ, mass-normalised, λ its Rayleigh quotient. The
+/// Rayleigh–Ritz combination of a large Krylov block can leave
+/// round-off-level components of very stiff local motions in a mode (its
+/// eigenvalue exact to 12 digits, its residual ‖Kφ − λMφ‖/‖Kφ‖ not); one
+/// step divides them by (λ_stiff − σ)/(λ − σ). The vector is iterated
+/// alone (no new combination with the block, which would bring such
+/// components back), and a step is kept only while it lowers the residual:
+/// repeated steps drift towards the lower neighbours.
+fn refine(k: &SparseMatrix, m: &SparseMatrix, chol: &SparseCholesky, pairs: &mut EigenPairs) {
+    let n = pairs.vectors.nrows();
+    let k_norm = norm_1(k);
+    let mut ws = chol.workspace(1);
+    let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
+    for j in 0..pairs.eigenvalues.len() {
+        for _ in 0..REFINE_STEPS {
+            if pairs.residuals[j] <= REFINE_ABOVE {
+                break;
+            }
+            let phi: Vec<f64> = (0..n).map(|i| pairs.vectors[(i, j)]).collect();
+            mat_vec(m, &phi, &mut mx);
+            let mut x = Mat::from_fn(n, 1, |i, _| mx[i]);
+            chol.solve_in_place(x.as_mut(), MemStack::new(&mut ws));
+            let mut x: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
+            mat_vec(m, &x, &mut mx);
+            mat_vec(k, &x, &mut kx);
+            let xmx: f64 = x.iter().zip(&mx).map(|(a, b)| a * b).sum();
+            let xkx: f64 = x.iter().zip(&kx).map(|(a, b)| a * b).sum();
+            if xmx.is_nan() || xmx <= 0.0 {
+                break;
+            }
+            let (s, lambda) = (xmx.sqrt().recip(), xkx / xmx);
+            // Keep the sign convention of the pair.
+            let dot: f64 = x.iter().zip(&phi).map(|(a, b)| a * b).sum();
+            let s = if dot < 0.0 { -s } else { s };
+            for ((a, b), c) in x.iter_mut().zip(kx.iter_mut()).zip(mx.iter_mut()) {
+                *a *= s;
+                *b *= s;
+                *c *= s;
+            }
+            let r = residual(&kx, &mx, &x, lambda, k_norm);
+            if r.is_nan() || r >= pairs.residuals[j] {
+                break;
+            }
+            for (i, v) in x.iter().enumerate() {
+                pairs.vectors[(i, j)] = *v;
+            }
+            pairs.eigenvalues[j] = lambda;
+            pairs.residuals[j] = r;
+        }
+    }
+}
+
+/// ‖K‖₁ (largest column sum): the round-off floor of ‖Kφ‖ for a (nearly)
+/// rigid mode, where ‖Kφ‖ itself is noise.
+fn norm_1(k: &SparseMatrix) -> f64 {
+    (0..k.ncols())
+        .map(|j| k.val_of_col(j).iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0f64, f64::max)
+}
+
+/// ‖Kφ − λMφ‖ / max(‖Kφ‖, 10⁻⁸ ‖K‖₁ ‖φ‖) from Kφ, Mφ and φ.
+fn residual(kv: &[f64], mv: &[f64], phi: &[f64], lambda: f64, k_norm: f64) -> f64 {
+    let (mut r2, mut k2, mut p2) = (0.0, 0.0, 0.0);
+    for ((k, m), p) in kv.iter().zip(mv).zip(phi) {
+        let r = k - lambda * m;
+        r2 += r * r;
+        k2 += k * k;
+        p2 += p * p;
+    }
+    let scale = k2
+        .sqrt()
+        .max(RIGID_FLOOR * k_norm * p2.sqrt())
+        .max(f64::MIN_POSITIVE);
+    r2.sqrt() / scale
+}
+
 /// Rayleigh–Ritz on the column space of `phi`: solves the projected
 /// problem (ΦᵀKΦ) q = λ (ΦᵀMΦ) q densely and returns Φq, ascending and
 /// mass-normalised, with residuals.
@@ -255,24 +402,16 @@ pub fn rayleigh_ritz(
     normalise_signs(&mut out.vectors);
     let kv = sparse_times(k, out.vectors.as_ref());
     let mv = sparse_times(m, out.vectors.as_ref());
-    // ‖K‖₁ (largest column sum): the round-off floor of ‖Kφ‖ for a
-    // (nearly) rigid mode, where ‖Kφ‖ itself is noise.
-    let k_norm = (0..k.ncols())
-        .map(|j| k.val_of_col(j).iter().map(|v| v.abs()).sum::<f64>())
-        .fold(0.0f64, f64::max);
+    let k_norm = norm_1(k);
     for j in 0..p {
-        let (mut r2, mut k2, mut p2) = (0.0, 0.0, 0.0);
-        for i in 0..n {
-            let r = kv[(i, j)] - out.eigenvalues[j] * mv[(i, j)];
-            r2 += r * r;
-            k2 += kv[(i, j)] * kv[(i, j)];
-            p2 += out.vectors[(i, j)] * out.vectors[(i, j)];
-        }
-        let scale = k2
-            .sqrt()
-            .max(RIGID_FLOOR * k_norm * p2.sqrt())
-            .max(f64::MIN_POSITIVE);
-        out.residuals[j] = r2.sqrt() / scale;
+        let col = |a: &Mat<f64>| -> Vec<f64> { (0..n).map(|i| a[(i, j)]).collect() };
+        out.residuals[j] = residual(
+            &col(&kv),
+            &col(&mv),
+            &col(&out.vectors),
+            out.eigenvalues[j],
+            k_norm,
+        );
     }
     Ok(out)
 }
