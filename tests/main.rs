@@ -15,6 +15,7 @@ mod coupled_cases;
 mod coupling_joints;
 mod fe_closed_forms;
 mod fe_convergence;
+mod foxglove_scene;
 mod indices;
 mod irregularity;
 mod mcap_samples;

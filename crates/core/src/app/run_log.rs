@@ -16,6 +16,7 @@ use crate::io::schema::{
 use crate::simulate::prepare::Prepared;
 use crate::simulate::record::{CarProbe, Frame, FrameSink};
 use crate::simulate::summary::Summary;
+use crate::simulate::vehicles::static_states;
 use std::path::Path;
 
 /// How much a run log holds.
@@ -56,8 +57,10 @@ struct CarChannels {
     tyre_contacts: Vec<usize>,
     /// Stacked indices of y, z, roll, pitch, yaw of the car body (if any).
     pose: [Option<usize>; 5],
+    /// The same DOFs in the car's static equilibrium (the run's initial
+    /// state): the scene draws the motion from it, not the static sag.
+    rest: [f64; 5],
     offset_m: f64,
-    cg_z_m: f64,
 }
 
 /// A [`FrameSink`] writing an MCAP file.
@@ -77,6 +80,10 @@ pub struct RunLog {
     beam_z_m: f64,
     last_t_ns: u64,
 }
+
+/// Height of the box drawn for a car body, m: it stands on the running
+/// surface (a schematic; the real body straddles the beam).
+const CAR_BOX_HEIGHT_M: f64 = 3.0;
 
 fn t_ns(t_s: f64) -> u64 {
     (t_s * 1e9).round().max(0.0) as u64
@@ -112,7 +119,14 @@ impl RunLog {
             }
             None => (0.0, 0.0),
         };
+        let multibody = matches!(p.fidelity, Fidelity::Multibody | Fidelity::Decoupled);
         if opts.level == LogLevel::Full {
+            // Every multibody run starts from each car's static equilibrium.
+            let rest_states = if multibody {
+                static_states(&p.train)?
+            } else {
+                Vec::new()
+            };
             let layout = bridge_point_layout();
             for pt in &p.points {
                 points.push(
@@ -145,10 +159,10 @@ impl RunLog {
                 let tyres =
                     log.add_flat_channel(&tyres_topic(&probe.name), &tyre_forces_layout(&refs))?;
                 let mut pose = [None; 5];
+                let mut rest = [0.0; 5];
                 let mut offset_m = 0.0;
-                let mut cg_z_m = 1.5;
-                if matches!(p.fidelity, Fidelity::Multibody | Fidelity::Decoupled)
-                    && let Some(car) = p.train.cars.get(k)
+                if multibody
+                    && let (Some(car), Some(x_rest)) = (p.train.cars.get(k), rest_states.get(k))
                 {
                     let m = &car.model;
                     let body = &m.bodies[m.car_body];
@@ -162,10 +176,12 @@ impl RunLog {
                     .into_iter()
                     .enumerate()
                     {
-                        pose[slot] = m.dof_index(&body.name, c).map(|i| stacked + i);
+                        if let Some(i) = m.dof_index(&body.name, c) {
+                            pose[slot] = Some(stacked + i);
+                            rest[slot] = x_rest[i];
+                        }
                     }
                     offset_m = car.offset_m;
-                    cg_z_m = body.cg_m[2];
                     stacked += m.n_dofs();
                 } else if let Some(car) = p.train.cars.get(k) {
                     offset_m = car.offset_m;
@@ -176,12 +192,13 @@ impl RunLog {
                     dofs: probe.dofs.iter().map(|d| d.1).collect(),
                     tyre_contacts: probe.tyres.iter().map(|t| t.1).collect(),
                     pose,
+                    rest,
                     offset_m,
-                    cg_z_m,
                 });
             }
-            // Scene: every track beam as a line through its axis nodes (a
-            // rigid track as one straight line at its running surface).
+            // Scene: every track beam as a line along its running surface
+            // (the axis nodes lifted by the running-surface height), a rigid
+            // track as one straight line at z = 0; the cars stand on it.
             let mut beams = Vec::new();
             if p.bridge.is_none() {
                 let (x0, x1) = p.bridge_x_m;
@@ -206,7 +223,7 @@ impl RunLog {
                     .iter()
                     .map(|&n| {
                         let v = bridge.model.nodes[n];
-                        [v.x, v.y, v.z]
+                        [v.x, v.y, v.z + g.running_surface_height_m]
                     })
                     .collect();
                 beam_shapes.push(
@@ -235,7 +252,7 @@ impl RunLog {
                 .enumerate()
                 .map(|(k, c)| CarGeometry {
                     id: format!("car{k}"),
-                    size_m: [c.model.length_m * 0.95, 2.9, 3.0],
+                    size_m: [c.model.length_m * 0.95, 2.9, CAR_BOX_HEIGHT_M],
                 })
                 .collect();
             let ch = log.add_scene_channel(SCENE_TOPIC)?;
@@ -318,16 +335,18 @@ impl FrameSink for RunLog {
                 builder.set_beam(b, disp)?;
             }
             for (k, c) in self.cars.iter().enumerate() {
-                let get = |i: Option<usize>| i.map(|i| f.view.x[i]).unwrap_or(0.0);
+                // Motion from the static equilibrium: it holds the beam's
+                // deflection under the car, drawn magnified like the beam.
+                let get = |s: usize| c.pose[s].map(|i| f.view.x[i] - c.rest[s]).unwrap_or(0.0);
                 let pose = CarPose {
                     position_m: [
                         f.position_m - c.offset_m,
                         self.beam_y_m,
-                        self.beam_z_m + c.cg_z_m,
+                        self.beam_z_m + 0.5 * CAR_BOX_HEIGHT_M,
                     ],
                     heading_rad: 0.0,
-                    displacement_m: [0.0, get(c.pose[0]), get(c.pose[1])],
-                    rotation_rad: [get(c.pose[2]), get(c.pose[3]), get(c.pose[4])],
+                    displacement_m: [0.0, get(0), get(1)],
+                    rotation_rad: [get(2), get(3), get(4)],
                 };
                 builder.set_car(k, &pose)?;
             }

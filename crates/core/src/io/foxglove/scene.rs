@@ -16,7 +16,9 @@ pub struct SceneStyle {
     /// Magnification of beam deflections and of the cars' dynamic
     /// displacements (default 200: 5 mm is drawn as 1 m).
     pub deflection_scale: f64,
-    /// Magnification of the cars' dynamic rotations (default 10).
+    /// Magnification of the cars' dynamic rotations (default 200, the
+    /// deflection scale: a box pitches with the magnified slope of the beam
+    /// under it, so that both its bogies stay on the drawn beam).
     pub rotation_scale: f64,
     /// Colour of the deflected beams.
     pub beam_color: Color,
@@ -31,7 +33,7 @@ impl Default for SceneStyle {
         SceneStyle {
             frame_id: "world".into(),
             deflection_scale: 200.0,
-            rotation_scale: 10.0,
+            rotation_scale: 200.0,
             beam_color: Color {
                 r: 0.65,
                 g: 0.65,
@@ -54,7 +56,8 @@ impl Default for SceneStyle {
     }
 }
 
-/// A track beam to draw: its undeformed running-surface centreline.
+/// A track beam to draw: its undeformed running-surface centreline (where
+/// the cars stand).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BeamGeometry {
     /// Entity id suffix (`beam/<id>`).
@@ -83,9 +86,11 @@ pub struct CarPose {
     /// Reference heading (yaw of the track at the car), rad.
     pub heading_rad: f64,
     /// Dynamic displacement in the car's reference frame (x forward,
-    /// y left, z up), m; drawn × [`SceneStyle::deflection_scale`].
+    /// y left, z up), m, measured from the static equilibrium (so without
+    /// the static sag of the suspension); drawn × [`SceneStyle::deflection_scale`].
     pub displacement_m: [f64; 3],
-    /// Dynamic roll, pitch, yaw, rad; drawn × [`SceneStyle::rotation_scale`].
+    /// Dynamic roll, pitch, yaw from the static equilibrium, rad; drawn ×
+    /// [`SceneStyle::rotation_scale`].
     pub rotation_rad: [f64; 3],
 }
 
