@@ -16,6 +16,7 @@ mod coupling_joints;
 mod fe_closed_forms;
 mod fe_convergence;
 mod foxglove_scene;
+mod impact_coefficient;
 mod indices;
 mod irregularity;
 mod mcap_samples;

@@ -46,9 +46,20 @@ pub struct PointSummary {
     pub rotation_max_abs_rad: f64,
     /// max |vertical displacement| of the static reference (full FE), m.
     pub static_disp_vertical_max_abs_m: f64,
-    /// Impact coefficient μ = R_d,max / R_s,max of the vertical displacement.
+    /// Impact coefficient μ = R_d,max / R_s,max of the vertical displacement,
+    /// at mid-span points whose static response is significant
+    /// ([`MU_STATIC_FRACTION`] of the bridge's largest); `None` elsewhere.
     pub impact_coefficient: Option<f64>,
 }
+
+/// μ is a ratio of two responses: it is taken only at points whose static
+/// vertical displacement is at least this fraction of the largest static
+/// displacement of the bridge. Elsewhere (the beam the train does not run
+/// on, 2 % of the loaded beam's on the Chongqing viaduct) it is a ratio of
+/// two tiny numbers, 1.4 where the loaded beam gives 1.02, and says nothing
+/// about the dynamic amplification of the load effects (seed 003 §3.4
+/// defines μ on the loaded member).
+pub const MU_STATIC_FRACTION: f64 = 0.1;
 
 /// Headline responses of one car.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -247,6 +258,12 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
             .ok()
             .map(|y| max_abs(&y))
     };
+    let static_max = r
+        .statics
+        .disp_vertical_max_abs_m
+        .iter()
+        .copied()
+        .fold(0.0, f64::max);
     let mut points = Vec::new();
     for (i, (d, s)) in r.points.iter().zip(&r.point_series).enumerate() {
         let dyn_v = max_abs(&s.disp_vertical_m);
@@ -272,7 +289,10 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
             torsion_max_abs_rad: max_abs(&s.torsion_rad),
             rotation_max_abs_rad: max_abs(&s.rotation_rad),
             static_disp_vertical_max_abs_m: st_v,
-            impact_coefficient: (st_v > 0.0 && d.role == PointRole::Mid).then(|| dyn_v / st_v),
+            impact_coefficient: (st_v > 0.0
+                && st_v >= MU_STATIC_FRACTION * static_max
+                && d.role == PointRole::Mid)
+                .then(|| dyn_v / st_v),
         });
     }
 
