@@ -21,8 +21,18 @@ def test_from_toml_keeps_the_path_as_label_and_inlines_the_vehicle(short_case):
     assert short_case.get("train.vehicle_file") is None
     assert short_case.get("vehicle.name") == "single-axle car, 13 DOF (seed 003)"
     assert short_case.get("bridge.spans_m[0]") == 22.0
-    assert short_case.get("no.such.key") is None
     assert len(short_case.input_hash) == 64
+
+
+def test_get_tells_an_unset_key_from_a_typo(short_case):
+    # Known to the format, not set by the case (defaults are not filled in).
+    assert short_case.get("train.car_gap_m") is None
+    # A typo raises as with_overrides does, with the closest key.
+    with pytest.raises(mv.CaseError, match="did you mean `speed_kmh`") as e:
+        short_case.get("train.speed_kmhh")
+    assert e.value.path == "train.speed_kmhh"
+    with pytest.raises(mv.CaseError, match="unknown key `no`"):
+        short_case.get("no.such.key")
 
 
 def test_from_toml_str_equals_the_file_it_came_from(short_case):

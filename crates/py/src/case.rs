@@ -115,9 +115,12 @@ impl PyCase {
     }
 
     /// The value at a dotted key path of the resolved case, or `None` when
-    /// the case does not set it (defaults are not filled in).
+    /// the case does not set it (defaults are not filled in); a key the
+    /// format does not have raises `CaseError` with "did you mean".
     fn get<'py>(&self, py: Python<'py>, path: &str) -> PyResult<Option<Bound<'py, PyAny>>> {
-        conv::lookup(self.inner.tree(), path)
+        self.inner
+            .get(path)
+            .map_err(CoreError::from)?
             .map(|v| conv::toml_to_py(py, v))
             .transpose()
     }

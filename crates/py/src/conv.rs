@@ -177,11 +177,6 @@ pub fn toml_to_py<'py>(py: Python<'py>, v: &toml::Value) -> PyResult<Bound<'py, 
     })
 }
 
-/// The value at a dotted key path of a resolved tree.
-pub fn lookup<'a>(tree: &'a toml::Table, path: &str) -> Option<&'a toml::Value> {
-    monorail_vbi_core::case::overrides::get_path(tree, path)
-}
-
 /// The modal result as a dict of numpy arrays and lists.
 pub fn modes_dict<'py>(
     py: Python<'py>,

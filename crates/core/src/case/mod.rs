@@ -233,6 +233,31 @@ impl Case {
         Ok(case)
     }
 
+    /// The value at the dotted key path `path` of the resolved case
+    /// (includes inlined, so an include key such as `train.vehicle_file` is
+    /// gone and gives `Ok(None)`): `Ok(None)` when the format has the key but the
+    /// case does not set it (defaults are not filled in). A key the format
+    /// does not have is [`CaseError::UnknownKey`] with "did you mean", the
+    /// error [`Case::with_overrides`] gives for it; a malformed path is
+    /// [`CaseError::Type`].
+    pub fn get(&self, path: &str) -> Result<Option<&toml::Value>, CaseError> {
+        overrides::parse_path(path).map_err(|message| CaseError::Type {
+            file: self.label.clone(),
+            path: path.to_string(),
+            message,
+        })?;
+        if let Some(v) = overrides::get_path(&self.tree, path) {
+            return Ok(Some(v));
+        }
+        // Unset: whether the format knows the key is what the deserializer
+        // says when the key is set (to any value: a wrong type or range
+        // still names a key it knows).
+        match self.with_overrides([(path, toml::Value::Boolean(false))]) {
+            Err(e @ CaseError::UnknownKey { .. }) => Err(e),
+            _ => Ok(None),
+        }
+    }
+
     /// The input hash of this case with `overrides` applied, without the
     /// typed and semantic checks: it identifies a grid point whose
     /// combination of values the case rejects (a sweep records such a point
@@ -281,5 +306,42 @@ impl Case {
     /// A validator reporting against this case's file.
     pub fn validator(&self) -> Validator<'_> {
         Validator::new(&self.label)
+    }
+}
+
+#[cfg(test)]
+mod get_tests {
+    use super::*;
+
+    fn quickstart_base() -> Case {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+        Case::from_file(dir.join("chongqing-pc-22m.toml")).unwrap()
+    }
+
+    #[test]
+    fn get_tells_a_set_key_an_unset_key_and_a_typo_apart() {
+        let case = quickstart_base();
+        assert_eq!(
+            case.get("train.speed_kmh").unwrap(),
+            Some(&toml::Value::Float(60.0))
+        );
+        // The included vehicle file is inlined in the resolved tree.
+        assert_eq!(case.get("train.vehicle_file").unwrap(), None);
+        assert!(case.get("vehicle.name").unwrap().is_some());
+        // Known to the format, not set by this case.
+        assert_eq!(case.get("train.car_gap_m").unwrap(), None);
+        assert_eq!(case.get("solver.dt_s").unwrap(), None);
+        let e = case.get("train.speed_kmhh").unwrap_err();
+        assert!(
+            matches!(&e, CaseError::UnknownKey { suggestion: Some(s), .. } if s == "speed_kmh"),
+            "{e}"
+        );
+        assert!(e.to_string().contains("did you mean `speed_kmh`"), "{e}");
+        let e = case.get("trian.cars").unwrap_err();
+        assert!(matches!(&e, CaseError::UnknownKey { suggestion: Some(s), .. } if s == "train"));
+        assert!(matches!(
+            case.get("train..cars"),
+            Err(CaseError::Type { .. })
+        ));
     }
 }
