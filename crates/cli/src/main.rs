@@ -3,7 +3,8 @@
 //! Argument parsing, printing and progress live here; all logic is callable
 //! from the core. Exit status: 0 on success, 2 for bad input (case, vehicle,
 //! grid, CSV or arguments), 1 when a computation fails, 130 for a sweep
-//! stopped by Ctrl-C (decided by `commands::CliError::exit_status`).
+//! stopped by Ctrl-C, 3 for an index over its limit with `--fail-on-limit`
+//! (decided by `commands::CliError::exit_status`, from `core::ExitStatus`).
 
 mod commands;
 

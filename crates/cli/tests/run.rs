@@ -349,3 +349,54 @@ fn set_reaches_tyres_and_suspension_by_name_and_group() {
     }
     assert!(files(&d.path().join("o")).is_empty());
 }
+
+#[test]
+fn fail_on_limit_exits_3_after_writing_and_the_default_view_is_compact() {
+    let d = tempfile::tempdir().unwrap();
+    let case = short_case(d.path());
+    let case = case.to_str().unwrap();
+    let tight = "limits.bridge_vertical_deflection_span_ratio=1e6";
+    // Without the flag, a failing index is a result, not an error: exit 0.
+    let o = run(d.path(), &[case, "--set", tight, "--mcap", "none"]);
+    let compact = text(&o.stdout);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        compact.contains("indices exceed their limits:"),
+        "{compact}"
+    );
+    assert!(compact.contains("worst index of each kind"), "{compact}");
+    // --all-indices prints every index: more rows than the compact view.
+    let o = run(
+        d.path(),
+        &[case, "--set", tight, "--mcap", "none", "--all-indices"],
+    );
+    let full = text(&o.stdout);
+    assert!(o.status.success());
+    assert!(!full.contains("worst index of each kind"), "{full}");
+    assert!(full.lines().count() > compact.lines().count() + 10);
+    // With it: status 3 (not 1, 2 or 130), the outputs still written.
+    let o = run(
+        d.path(),
+        &[
+            case,
+            "--set",
+            tight,
+            "--out",
+            "o",
+            "--mcap",
+            "none",
+            "--fail-on-limit",
+        ],
+    );
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(
+        err.contains("exceed their limits (--fail-on-limit)"),
+        "{err}"
+    );
+    assert!(d.path().join("o/summary.json").is_file());
+    // Every limit met: exit 0 with the flag.
+    let o = run(d.path(), &[case, "--mcap", "none", "--fail-on-limit"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("indices within their limits"));
+}

@@ -196,3 +196,53 @@ fn a_diverging_case_fails_alone_and_full_logs_are_complete() {
     assert!(summary.stats.unwrap().message_count > 1000);
     std::fs::copy(&files[0], samples_dir().join("sweep-solver-full.mcap")).unwrap();
 }
+
+#[test]
+fn cases_over_a_limit_are_counted_named_and_fail_on_limit_exits_3() {
+    // L/800 (the default) passes; L/1e6 (22 µm) fails every span.
+    let d = setup("limits.bridge_vertical_deflection_span_ratio = [800, 1e6]\n");
+    let o = cli(
+        d.path(),
+        &["sweep", "grid.toml", "-j", "1", "--out", "a", "-q"],
+    );
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("2 cases: 2 ok (1 with an index over its limit), 0 failed"),
+        "{stdout}"
+    );
+    let rows = rows(&d.path().join("a"));
+    assert_eq!(rows[0]["failing_indices"], 0);
+    assert_eq!(rows[0]["failing_index_names"], "");
+    let names = rows[1]["failing_index_names"].as_str().unwrap();
+    let names: Vec<&str> = names.split(' ').collect();
+    assert_eq!(rows[1]["failing_indices"], names.len());
+    // Every span of both beams, by its results column (which holds the value).
+    for b in 0..2 {
+        for s in 0..3 {
+            let c = format!("beam{b}.span{s}.deflection_vertical_m");
+            assert!(names.contains(&c.as_str()), "{names:?}");
+            assert!(rows[1][&c].as_f64().unwrap() > 22.0 / 1e6);
+        }
+    }
+    let o = Command::new(BIN)
+        .current_dir(d.path())
+        .args([
+            "sweep",
+            "grid.toml",
+            "-j",
+            "1",
+            "--out",
+            "b",
+            "-q",
+            "--fail-on-limit",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(
+        err.contains("1 of 2 cases have an index over its limit"),
+        "{err}"
+    );
+    assert!(d.path().join("b/results.csv").is_file());
+}

@@ -48,6 +48,9 @@ pub enum ExitStatus {
     BadInput,
     /// Stopped by a signal before the work was done: 130 (as for SIGINT).
     Interrupted,
+    /// The run (or a case of the sweep) finished, but an index exceeds its
+    /// code limit, and the user asked for it to count (`--fail-on-limit`): 3.
+    LimitExceeded,
 }
 
 impl ExitStatus {
@@ -57,6 +60,7 @@ impl ExitStatus {
             ExitStatus::Failure => 1,
             ExitStatus::BadInput => 2,
             ExitStatus::Interrupted => 130,
+            ExitStatus::LimitExceeded => 3,
         }
     }
 }
@@ -115,5 +119,14 @@ mod tests {
         let diverged = Error::from(crate::integrate::SimError::Singular { t_s: 0.5 });
         assert_eq!(diverged.exit_status().code(), 1);
         assert!(case.is_input_error() && !stopped.is_input_error());
+        // The verdict "a limit is exceeded" is none of the failures above.
+        let codes = [
+            ExitStatus::Failure,
+            ExitStatus::BadInput,
+            ExitStatus::Interrupted,
+            ExitStatus::LimitExceeded,
+        ]
+        .map(ExitStatus::code);
+        assert_eq!(codes, [1, 2, 130, 3]);
     }
 }

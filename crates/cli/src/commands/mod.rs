@@ -30,6 +30,10 @@ pub enum CliError {
     /// Anything else the CLI does itself (printing, its own files).
     #[error(transparent)]
     Other(#[from] anyhow::Error),
+    /// The work is done and written, but indices exceed their limits and
+    /// `--fail-on-limit` was given.
+    #[error("{0} (--fail-on-limit)")]
+    LimitExceeded(String),
 }
 
 impl CliError {
@@ -39,6 +43,7 @@ impl CliError {
             CliError::Core(e) => e.exit_status(),
             CliError::Usage(_) => core::ExitStatus::BadInput,
             CliError::Other(_) => core::ExitStatus::Failure,
+            CliError::LimitExceeded(_) => core::ExitStatus::LimitExceeded,
         }
     }
 }

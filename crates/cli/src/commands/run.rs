@@ -8,7 +8,7 @@ use monorail_vbi_core::app::job::{run_case, write_summary};
 use monorail_vbi_core::app::run_log::{LogLevel, RunLogOptions};
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::case::overrides::parse_value;
-use monorail_vbi_core::indices::report::render_table;
+use monorail_vbi_core::indices::report::{failing, render_table, render_verdict};
 use monorail_vbi_core::simulate::summary::Summary;
 use monorail_vbi_core::table::text::{Align, Column, TextTable};
 use std::path::PathBuf;
@@ -47,6 +47,13 @@ pub struct Args {
     /// Rate of the MCAP time histories, Hz of simulation time.
     #[arg(long, default_value_t = 200.0)]
     pub mcap_rate_hz: f64,
+    /// Exit with status 3 when an index exceeds its limit (after writing
+    /// every output).
+    #[arg(long)]
+    pub fail_on_limit: bool,
+    /// Print every index, not only the failures and the worst of each kind.
+    #[arg(long)]
+    pub all_indices: bool,
 }
 
 /// Parses `--set key=value` arguments.
@@ -108,7 +115,11 @@ pub fn run(args: Args) -> super::CliResult {
     } else {
         print!("{}", headline(&out.summary));
         println!();
-        print!("{}", render_table(&out.summary.indices));
+        if args.all_indices {
+            print!("{}", render_table(&out.summary.indices));
+        } else {
+            print!("{}", render_verdict(&out.summary.indices));
+        }
         if let Some(dir) = &args.out {
             println!("\nwrote {}", dir.join("summary.json").display());
             if let Some(l) = &out.log {
@@ -123,6 +134,13 @@ pub fn run(args: Args) -> super::CliResult {
     }
     for w in &out.summary.warnings {
         eprintln!("warning: {w}");
+    }
+    let n_fail = failing(&out.summary.indices).count();
+    if args.fail_on_limit && n_fail > 0 {
+        return Err(super::CliError::LimitExceeded(format!(
+            "{n_fail} of {} indices exceed their limits",
+            out.summary.indices.len()
+        )));
     }
     Ok(())
 }

@@ -1,5 +1,5 @@
 //! `monorail-vbi sweep GRID.toml [--out DIR] [--jobs N] [--mcap none|summary|full]
-//! [--resume] [--retry-failed] [--shard i/n] [--quiet]`: runs a parameter
+//! [--resume] [--retry-failed] [--shard i/n] [--quiet] [--fail-on-limit]`: runs a parameter
 //! sweep (`docs/sweeps.md`) and prints a table of the headline results.
 
 use super::UsageError;
@@ -9,7 +9,7 @@ use monorail_vbi_core::sweep::{
     self, CaseDone, CaseRunner, Grid, McapMode, PlanSummary, Shard, SweepObserver, SweepOptions,
     SweepReport, SweepState,
 };
-use monorail_vbi_core::table::text::{Column, TextTable};
+use monorail_vbi_core::table::text::{Column, TextTable, significant};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -39,6 +39,10 @@ pub struct Args {
     /// Run part i of n (1-based): the grid points k with k mod n = i - 1.
     #[arg(long)]
     pub shard: Option<Shard>,
+    /// Exit with status 3 when a case has an index over its limit (after
+    /// the sweep and its results are complete).
+    #[arg(long)]
+    pub fail_on_limit: bool,
     /// No progress bar (it is also off when stderr is not a terminal).
     #[arg(long, short = 'q')]
     pub quiet: bool,
@@ -154,15 +158,18 @@ pub fn run(args: Args) -> super::CliResult {
     for w in &report.warnings {
         eprintln!("warning: {w}");
     }
-    print!(
-        "{}",
-        table(&report, grid.axes().iter().map(|a| a.key.as_str()))?
-    );
+    let (text, over_limit) = table(&report, grid.axes().iter().map(|a| a.key.as_str()))?;
+    print!("{text}");
     let c = report.counts;
     println!(
-        "{} cases: {} ok, {} failed{}; results in {}",
+        "{} cases: {} ok{}, {} failed{}; results in {}",
         c.in_shard,
         c.ok,
+        if over_limit > 0 {
+            format!(" ({over_limit} with an index over its limit)")
+        } else {
+            String::new()
+        },
         c.failed,
         if c.pending > 0 {
             format!(", {} not run", c.pending)
@@ -178,6 +185,12 @@ pub fn run(args: Args) -> super::CliResult {
         }
         .into());
     }
+    if args.fail_on_limit && over_limit > 0 {
+        return Err(super::CliError::LimitExceeded(format!(
+            "{over_limit} of {} cases have an index over its limit",
+            c.ok
+        )));
+    }
     Ok(())
 }
 
@@ -192,24 +205,18 @@ fn short_number(text: &str) -> String {
         return text.to_string();
     }
     match text.parse::<f64>() {
-        Ok(x) if x.is_finite() && x != 0.0 => {
-            let e = x.abs().log10().floor() as i32;
-            if (-3..5).contains(&e) {
-                format!("{x:.*}", (3 - e).max(0) as usize)
-            } else {
-                format!("{x:.3e}")
-            }
-        }
+        Ok(x) if x.is_finite() && x != 0.0 => significant(x),
         _ => text.to_string(),
     }
 }
 
 /// The summary table: case id, the axes, the headline columns and the
-/// status of the first rows of results.csv.
+/// status of the first rows of results.csv; and how many cases of the
+/// results have an index over its limit (`all_pass` false).
 fn table<'a>(
     report: &'a SweepReport,
     axes: impl Iterator<Item = &'a str>,
-) -> super::CliResult<String> {
+) -> super::CliResult<(String, usize)> {
     let path = report.out_dir.join(sweep::file_names::RESULTS_CSV);
     let mut rd = csv::Reader::from_path(&path)
         .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", path.display()))?;
@@ -227,8 +234,13 @@ fn table<'a>(
         .collect();
     let mut rows: Vec<Vec<String>> = vec![idx.iter().map(|&i| header[i].to_string()).collect()];
     let mut more = 0usize;
+    let all_pass = header.iter().position(|h| h == "all_pass");
+    let mut over_limit = 0usize;
     for rec in rd.records() {
         let rec = rec.map_err(anyhow::Error::from)?;
+        if all_pass.and_then(|i| rec.get(i)) == Some("false") {
+            over_limit += 1;
+        }
         if rows.len() > TABLE_ROWS {
             more += 1;
             continue;
@@ -246,7 +258,7 @@ fn table<'a>(
                 .collect(),
         );
     }
-    Ok(format_table(&rows, more, &path))
+    Ok((format_table(&rows, more, &path), over_limit))
 }
 
 fn format_table(rows: &[Vec<String>], more: usize, path: &Path) -> String {

@@ -5,6 +5,8 @@ use super::job::run_case;
 use super::run_log::{LogLevel, RunLogOptions};
 use crate::case::Case;
 use crate::indices::IndexKind;
+use crate::indices::limits::IndexValue;
+use crate::indices::report::failing;
 use crate::simulate::summary::{CarSummary, Summary};
 use crate::sweep::{CaseRow, CaseRunner, McapLevel, McapRequest, RowValue};
 
@@ -54,6 +56,10 @@ const CAR_HEADLINE: [(&str, CarValue); 5] = [
 
 /// Whether every judged index passes (the last headline column).
 const ALL_PASS: &str = "all_pass";
+
+/// The results columns of the failing indices, space-separated (after the
+/// count `failing_indices`).
+pub const FAILING_NAMES: &str = "failing_index_names";
 
 /// The headline columns, in order.
 fn headline() -> impl Iterator<Item = &'static str> {
@@ -161,10 +167,14 @@ pub fn summary_row(s: &Summary) -> CaseRow {
     }
     let all_pass = s.indices.iter().all(|i| i.pass != Some(false));
     row.push(ALL_PASS, RowValue::Bool(all_pass));
-    row.push(
-        "failing_indices",
-        RowValue::Integer(s.indices.iter().filter(|i| i.pass == Some(false)).count() as i64),
-    );
+    let fails: Vec<&IndexValue> = failing(&s.indices).collect();
+    row.push("failing_indices", RowValue::Integer(fails.len() as i64));
+    // The failing indices by their results column, space-separated.
+    let names: Vec<String> = fails
+        .iter()
+        .map(|i| index_column(i.kind, &i.name).unwrap_or_else(|| i.name.clone()))
+        .collect();
+    row.push(FAILING_NAMES, RowValue::Text(names.join(" ")));
     for i in &s.indices {
         if let Some(c) = index_column(i.kind, &i.name) {
             row.push(c, num(Some(i.value)));
@@ -186,6 +196,7 @@ impl CaseRunner for SolverRunner {
         let (beams, spans, cars) = shape(case);
         let mut c: Vec<String> = headline().map(String::from).collect();
         c.push("failing_indices".into());
+        c.push(FAILING_NAMES.into());
         for b in 0..beams {
             for s in 0..spans {
                 c.extend(SPAN_FIELDS.iter().map(|f| format!("beam{b}.span{s}.{f}")));

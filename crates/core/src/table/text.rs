@@ -194,3 +194,37 @@ mod tests {
         assert_eq!(out, want);
     }
 }
+
+/// `x` with 4 significant digits: fixed notation from 1e-3 to below 1e5
+/// (`0.001530`, `11.11`, `60.00`), scientific otherwise (`1.235e-4`); 0 and
+/// non-finite values as Rust prints them. Every number of a printed table
+/// of results, so that a value and its limit never look equal when they
+/// differ in the third digit.
+pub fn significant(x: f64) -> String {
+    if !x.is_finite() || x == 0.0 {
+        return format!("{x}");
+    }
+    let e = x.abs().log10().floor() as i32;
+    if (-3..5).contains(&e) {
+        format!("{x:.*}", (3 - e).max(0) as usize)
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+#[cfg(test)]
+mod significant_tests {
+    use super::significant;
+
+    #[test]
+    fn four_significant_digits() {
+        assert_eq!(significant(11.11111111111111), "11.11");
+        assert_eq!(significant(0.000123456), "1.235e-4");
+        assert_eq!(significant(0.00153), "0.001530");
+        assert_eq!(significant(0.0015), "0.001500");
+        assert_eq!(significant(123456.7), "1.235e5");
+        assert_eq!(significant(60.0), "60.00");
+        assert_eq!(significant(0.0), "0");
+        assert_eq!(significant(-2.5), "-2.500");
+    }
+}
