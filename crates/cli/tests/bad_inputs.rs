@@ -298,3 +298,43 @@ fn a_case_has_a_bridge_or_a_rigid_track() {
     assert_eq!(status, 0, "{stderr}");
     assert!(stdout.contains("rigid, 100 m"), "{stdout}");
 }
+
+#[test]
+fn a_file_of_the_wrong_kind_says_what_it_is_and_what_reads_it() {
+    let cases = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../cases");
+    for (cmd, file, needle) in [
+        (
+            "run",
+            "quickstart.toml",
+            "this is a sweep grid file (`base_case`, `[axes]`), not a case: run it with `sweep`",
+        ),
+        ("modes", "quickstart.toml", "run it with `sweep`"),
+        ("check", "quickstart.toml", "run it with `sweep`"),
+        (
+            "sweep",
+            "chongqing-pc-22m.toml",
+            "this is a case file (`[bridge]`/`[rigid_track]`, `[train]`), not a sweep grid: run it with `run`",
+        ),
+        (
+            "sweep",
+            "vehicles/seed001_double_axle_15dof.toml",
+            "this is a vehicle file",
+        ),
+        (
+            "run",
+            "vehicles/seed001_double_axle_15dof.toml",
+            "this is a vehicle file (top-level `[bodies]`), not a case: name it in a case as `train.vehicle_file`",
+        ),
+    ] {
+        let path = cases.join(file);
+        let (status, stdout, stderr) = run(cmd, &path);
+        assert_eq!(status, 2, "{cmd} {file}: {stderr}");
+        assert!(stdout.is_empty(), "{cmd} {file}: {stdout}");
+        assert!(stderr.contains(needle), "{cmd} {file}: {stderr}");
+        assert!(
+            stderr.contains(file),
+            "{cmd} {file}: the file is named: {stderr}"
+        );
+        assert!(!stderr.contains("unknown key"), "{cmd} {file}: {stderr}");
+    }
+}

@@ -58,6 +58,15 @@ pub enum CaseError {
         /// What is allowed.
         allowed: String,
     },
+    /// The file is another kind of input (a grid given as a case, a case
+    /// as a grid, a vehicle as either): the message says which and what
+    /// reads it.
+    WrongKind {
+        /// File label.
+        file: String,
+        /// What the file is and where it belongs.
+        message: String,
+    },
 }
 
 impl CaseError {
@@ -82,7 +91,7 @@ impl CaseError {
             CaseError::UnknownKey { path, .. }
             | CaseError::Type { path, .. }
             | CaseError::Invalid { path, .. } => Some(path),
-            CaseError::Io { .. } | CaseError::Syntax { .. } => None,
+            CaseError::Io { .. } | CaseError::Syntax { .. } | CaseError::WrongKind { .. } => None,
         }
     }
 
@@ -93,7 +102,8 @@ impl CaseError {
             | CaseError::Syntax { file, .. }
             | CaseError::UnknownKey { file, .. }
             | CaseError::Type { file, .. }
-            | CaseError::Invalid { file, .. } => file,
+            | CaseError::Invalid { file, .. }
+            | CaseError::WrongKind { file, .. } => file,
         }
     }
 
@@ -105,7 +115,8 @@ impl CaseError {
             | CaseError::Syntax { file, .. }
             | CaseError::UnknownKey { file, .. }
             | CaseError::Type { file, .. }
-            | CaseError::Invalid { file, .. } => *file = label.to_string(),
+            | CaseError::Invalid { file, .. }
+            | CaseError::WrongKind { file, .. } => *file = label.to_string(),
         }
         self
     }
@@ -188,6 +199,7 @@ impl fmt::Display for CaseError {
                 value,
                 allowed,
             } => write!(f, "{file}: key `{path}` = {value}: {allowed}"),
+            CaseError::WrongKind { file, message } => write!(f, "{file}: {message}"),
         }
     }
 }

@@ -24,6 +24,7 @@ pub mod damping;
 #[doc(hidden)]
 pub mod deser;
 mod error;
+pub mod file_kind;
 pub mod irregularity;
 pub mod limits;
 mod load;
@@ -199,6 +200,7 @@ impl Case {
 
     /// Resolves includes in `tree`, deserializes and validates it.
     pub fn from_tree(raw: toml::Table, label: &str, base_dir: &Path) -> Result<Case, CaseError> {
+        file_kind::FileKind::expect(&raw, file_kind::FileKind::Case, label)?;
         let tree = load::resolve_includes(raw.clone(), label, base_dir)?;
         let spec: CaseSpec = deser::from_value(toml::Value::Table(tree.clone()), label, "")?;
         spec.validate(&Validator::new(label))?;

@@ -17,6 +17,7 @@
 //! own) with the last group varying fastest, as nested loops would.
 
 use super::error::{InvalidPoint, SweepError};
+use crate::case::file_kind::FileKind;
 mod tree;
 
 pub use super::expand::MAX_CASES;
@@ -134,6 +135,7 @@ impl Grid {
                 file: label.to_string(),
                 message: e.to_string().trim_end().to_string(),
             })?;
+        FileKind::expect(&tree, FileKind::Grid, label)?;
         let spec: GridSpec = deser::from_value(toml::Value::Table(tree), label, "")?;
         let v = Validator::new(label);
         v.check(
