@@ -18,6 +18,7 @@ mod fe_convergence;
 mod foxglove_scene;
 mod impact_coefficient;
 mod indices;
+mod install_docs;
 mod irregularity;
 mod mcap_samples;
 mod modal_shipped_cases;

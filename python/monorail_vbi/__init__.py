@@ -15,7 +15,7 @@ those, not ``fork``, for process pools: see ``docs/python.md``).
 ...               as_frame=True)                                  # doctest: +SKIP
 
 ``monorail_vbi.distributed.sweep(grid, client)`` runs a sweep on a Dask
-cluster (``pip install monorail-vbi[dask]``; not imported by this package).
+cluster (``pip install ".[dask]"`` from the clone; not imported by this package).
 """
 
 from __future__ import annotations

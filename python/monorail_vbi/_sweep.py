@@ -92,8 +92,8 @@ def sweep(
     progress : bool
         Draw a progress bar (rate, ETA) on stderr when it is a terminal.
     as_frame : bool
-        Return a pandas DataFrame (needs pandas: ``pip install
-        monorail-vbi[pandas]``) instead of a list of dicts.
+        Return a pandas DataFrame (needs pandas: ``pip install pandas``)
+        instead of a list of dicts.
     points : sequence of int, optional
         Only these grid points (zero-based indices, expansion order).
 

@@ -3,8 +3,8 @@ each chunk runs in Rust on a Dask worker (as :func:`monorail_vbi.sweep`
 runs a whole grid), and the rows come back as one DataFrame, equal bit for
 bit to the local sweep's.
 
-Needs ``dask[distributed]`` and ``pandas`` (``pip install
-monorail-vbi[dask]``); ``import monorail_vbi`` does not import them, nor
+Needs ``dask[distributed]`` and ``pandas`` (``pip install ".[dask]"`` in
+the clone); ``import monorail_vbi`` does not import them, nor
 does this module until :func:`sweep` is called.
 
 >>> from dask.distributed import Client, LocalCluster               # doctest: +SKIP

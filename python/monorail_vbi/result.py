@@ -257,12 +257,14 @@ class Result:
         """Every history as a ``pandas.DataFrame``: one column per name of
         :meth:`names` except ``time_s``, which is the index.
 
-        Needs pandas (``pip install monorail-vbi[pandas]``).
+        Needs pandas (``pip install pandas``, or ``pip install ".[pandas]"`` from the clone).
         """
         try:
             import pandas as pd
         except ImportError as e:  # pragma: no cover - depends on the install
-            raise ImportError("Result.to_pandas needs pandas: pip install 'monorail-vbi[pandas]'") from e
+            raise ImportError(
+                'Result.to_pandas needs pandas: pip install pandas (or pip install ".[pandas]" in the monorail-vbi clone)'
+            ) from e
         cols = {k: v for k, v in self._all_series().items() if k != "time_s"}
         return pd.DataFrame(cols, index=pd.Index(self.time_s, name="time_s"))
 

@@ -8,7 +8,7 @@
 
 mod commands;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -38,6 +38,12 @@ enum Command {
     /// Run a parameter sweep over a grid file (docs/sweeps.md): results.csv,
     /// results.jsonl, manifest.json and one MCAP file per case.
     Sweep(commands::sweep::Args),
+    /// Print a shell completion script, e.g. `monorail-vbi completions bash >
+    /// ~/.local/share/bash-completion/completions/monorail-vbi`.
+    Completions {
+        /// The shell: bash, zsh, fish, elvish or powershell.
+        shell: clap_complete::Shell,
+    },
 }
 
 fn main() -> ExitCode {
@@ -57,6 +63,15 @@ fn main() -> ExitCode {
         Command::Modes(a) => commands::modes::run(a),
         Command::Run(a) => commands::run::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Completions { shell } => {
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "monorail-vbi",
+                &mut std::io::stdout(),
+            );
+            Ok(())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
