@@ -3,11 +3,12 @@
 //! Argument parsing, printing and progress live here; all logic is callable
 //! from the core. Exit status: 0 on success, 2 for bad input (case, vehicle,
 //! grid, CSV or arguments), 1 when a computation fails, 130 for a sweep
-//! stopped by Ctrl-C (decided by `commands::CliError::exit_status`).
+//! stopped by Ctrl-C, 3 for an index over its limit with `--fail-on-limit`
+//! (decided by `commands::CliError::exit_status`, from `core::ExitStatus`).
 
 mod commands;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -41,6 +42,12 @@ enum Command {
     /// Run a parameter sweep over a grid file (docs/sweeps.md): results.csv,
     /// results.jsonl, manifest.json and one MCAP file per case.
     Sweep(commands::sweep::Args),
+    /// Print a shell completion script, e.g. `monorail-vbi completions bash >
+    /// ~/.local/share/bash-completion/completions/monorail-vbi`.
+    Completions {
+        /// The shell: bash, zsh, fish, elvish or powershell.
+        shell: clap_complete::Shell,
+    },
 }
 
 fn main() -> ExitCode {
@@ -61,6 +68,15 @@ fn main() -> ExitCode {
         Command::Modes(a) => commands::modes::run(a),
         Command::Run(a) => commands::run::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Completions { shell } => {
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "monorail-vbi",
+                &mut std::io::stdout(),
+            );
+            Ok(())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
