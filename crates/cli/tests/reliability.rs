@@ -68,3 +68,64 @@ fn jobs_above_the_limit_are_refused_at_once() {
     );
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
 }
+
+/// `small_case` with a train of the seed-003 car at `speed_kmh`.
+fn small_train_case(extra: &str) -> String {
+    let vehicle = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../cases/vehicles/seed003_single_axle_13dof.toml");
+    format!(
+        "{}\n[train]\nvehicle_file = {:?}\nspeed_kmh = 60\n{extra}",
+        small_case(10),
+        vehicle.display().to_string()
+    )
+}
+
+#[test]
+fn absurd_speeds_and_distances_are_refused_naming_the_key() {
+    // speed_kmh = 1e6 ran "ok" (the train crossed in one step), 1e12 exited
+    // 1 naming no key, approach_m = 1e9 blamed solver.max_steps; a time step
+    // in which the contacts jump elements ran.
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(dir.path(), "case.toml", &small_train_case(""));
+    let out_dir = dir.path().join("out");
+    for (set, key, range) in [
+        (
+            "train.speed_kmh=1e6",
+            "`train.speed_kmh` = 1000000",
+            "at most 600",
+        ),
+        (
+            "train.speed_kmh=1e12",
+            "`train.speed_kmh` = 1000000000000",
+            "at most 600",
+        ),
+        (
+            "solver.approach_m=1e9",
+            "`solver.approach_m` = 1000000000",
+            "from 0 to 10000",
+        ),
+        (
+            "vehicle.length_m=1e308",
+            "`vehicle.length_m` = 1e308",
+            "at most 100",
+        ),
+        (
+            "solver.dt_s=0.05",
+            "`solver.dt_s` = 0.05",
+            "more than 0.5 of an element",
+        ),
+    ] {
+        let out = cli(&[
+            "run".as_ref(),
+            file.as_os_str(),
+            "--set".as_ref(),
+            set.as_ref(),
+            "--out".as_ref(),
+            out_dir.as_os_str(),
+        ]);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{set}: {err}");
+        assert!(err.contains(key) && err.contains(range), "{set}: {err}");
+        assert!(err.contains("case.toml"), "{set}: {err}");
+    }
+}

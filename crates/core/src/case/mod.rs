@@ -18,6 +18,7 @@
 //! errors with a "did you mean" suggestion. `docs/case-format.md` documents
 //! every key.
 
+pub mod bounds;
 pub mod bridge;
 pub mod build;
 pub mod damping;

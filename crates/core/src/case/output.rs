@@ -88,7 +88,12 @@ impl OutputSpec {
         for (i, p) in self.points.iter().enumerate() {
             let pp = format!("{path}.points[{i}]");
             match (p.x_m, p.span, p.fraction) {
-                (Some(x), None, None) => v.finite(&format!("{pp}.x_m"), x)?,
+                (Some(x), None, None) => v.magnitude_at_most(
+                    &format!("{pp}.x_m"),
+                    x,
+                    super::bounds::MAX_TRACK_COORDINATE_M,
+                    "a track position in metres",
+                )?,
                 (None, Some(_), Some(f)) => v.in_range(
                     &format!("{pp}.fraction"),
                     f,

@@ -20,9 +20,10 @@ pub struct RigidTrackSpec {
 impl RigidTrackSpec {
     /// Range checks below `path`.
     pub fn validate(&self, v: &Validator<'_>, path: &str) -> Result<(), CaseError> {
-        v.positive(
+        v.positive_at_most(
             &format!("{path}.length_m"),
             self.length_m,
+            super::bounds::MAX_TRACK_LENGTH_M,
             "a length in metres",
         )
     }

@@ -1,5 +1,6 @@
 //! `[solver]`: vehicle fidelity, time integration and the simulation window.
 
+use super::bounds::MAX_DISTANCE_M;
 use super::{CaseError, Validator};
 use serde::Deserialize;
 
@@ -195,9 +196,10 @@ impl SolverSpec {
                 "a time step in seconds",
             )?;
         }
-        v.non_negative(
+        v.non_negative_at_most(
             &format!("{path}.approach_m"),
             self.approach_m,
+            MAX_DISTANCE_M,
             "a distance in metres",
         )?;
         v.non_negative(
@@ -205,9 +207,10 @@ impl SolverSpec {
             self.tail_s,
             "a duration in seconds",
         )?;
-        v.non_negative(
+        v.non_negative_at_most(
             &format!("{path}.irregularity_fade_in_m"),
             self.irregularity_fade_in_m,
+            MAX_DISTANCE_M,
             "a distance in metres",
         )?;
         v.check(

@@ -1,6 +1,7 @@
 //! `[train]`: identical cars of `[vehicle]`, their number, spacing,
 //! passenger load and speed.
 
+use super::bounds::{MAX_SPEED_KMH, MAX_STRUCTURE_M, MAX_TRACK_COORDINATE_M};
 use super::deser::join_path;
 use super::{CaseError, Validator};
 use crate::vehicle::PassengerLoad;
@@ -98,6 +99,16 @@ impl SpeedProfileSpec {
                 xs.len()
             ),
         )?;
+        if key == "x_m" {
+            for (i, x) in xs.iter().enumerate() {
+                v.magnitude_at_most(
+                    &format!("{path}.x_m[{i}]"),
+                    *x,
+                    MAX_TRACK_COORDINATE_M,
+                    "a track position in metres",
+                )?;
+            }
+        }
         for (i, w) in xs.windows(2).enumerate() {
             v.check(
                 w[0].is_finite() && w[1].is_finite() && w[1] > w[0],
@@ -111,7 +122,7 @@ impl SpeedProfileSpec {
                 &format!("{path}.speed_kmh[{i}]"),
                 *s,
                 0.0,
-                1000.0,
+                MAX_SPEED_KMH,
                 "a speed in km/h",
             )?;
         }
@@ -123,8 +134,7 @@ fn default_cars() -> u32 {
     1
 }
 
-/// Upper bound on the number of cars (a sanity limit, not a physical one).
-pub const MAX_CARS: u32 = 100;
+pub use super::bounds::MAX_CARS;
 
 impl TrainSpec {
     /// Semantic checks below `path`.
@@ -136,8 +146,18 @@ impl TrainSpec {
             self.cars,
             format!("must be a number of cars from 1 to {MAX_CARS}"),
         )?;
-        v.positive(&at("speed_kmh"), self.speed_kmh, "a speed in km/h")?;
-        v.non_negative(&at("car_gap_m"), self.car_gap_m, "a length in metres")?;
+        v.positive_at_most(
+            &at("speed_kmh"),
+            self.speed_kmh,
+            MAX_SPEED_KMH,
+            "a speed in km/h",
+        )?;
+        v.non_negative_at_most(
+            &at("car_gap_m"),
+            self.car_gap_m,
+            MAX_STRUCTURE_M,
+            "a length in metres",
+        )?;
         if let Some(p) = &self.speed_profile {
             p.validate(v, &at("speed_profile"))?;
         }

@@ -95,6 +95,10 @@ pub struct MeasuredProfile {
     columns: Vec<(TrackPath, Vec<f64>)>,
 }
 
+/// Largest magnitude of a measured profile's `x_m`, m (100 km: no track
+/// section of one run is longer; [`crate::case::bounds`] re-exports it).
+pub const MAX_ABS_X_M: f64 = 100_000.0;
+
 /// Reads and checks a CSV profile file.
 pub fn read_csv(path: &Path) -> Result<MeasuredProfile, MeasuredError> {
     let label = path.display().to_string();
@@ -190,6 +194,14 @@ pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, MeasuredErr
                 format!(
                     "x_m must increase strictly down the file (the row before has x_m = {prev})"
                 ),
+            ));
+        }
+        if x.abs() > MAX_ABS_X_M {
+            return Err(invalid(
+                row.line(),
+                "x_m",
+                row.field(x_col),
+                format!("x_m must be a track position from -{MAX_ABS_X_M} to {MAX_ABS_X_M} m"),
             ));
         }
         x_m.push(x);
@@ -328,5 +340,14 @@ mod tests {
         assert!(parse_csv("x_m,guide_left\n0,0\n", "p.csv").is_err());
         assert!(parse_csv("x_m,guide_left\n0,0,1\n1,0\n", "p.csv").is_err());
         assert!(parse_csv("", "p.csv").is_err());
+    }
+
+    #[test]
+    fn track_positions_beyond_100_km_are_refused() {
+        // x up to 1e300 was accepted and resampled (issue 16).
+        let e = parse_csv("x_m,running_left\n0,0\n1e300,0\n", "p.csv").unwrap_err();
+        assert_eq!(e.path(), Some("line 3, column x_m"), "{e}");
+        assert!(e.to_string().contains("100000"), "{e}");
+        parse_csv("x_m,running_left\n-100000,0\n100000,0\n", "p.csv").unwrap();
     }
 }

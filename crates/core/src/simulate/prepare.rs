@@ -6,6 +6,7 @@ use super::record::{PointDef, observation_points};
 use super::vehicles::{BeamSection, check_fit};
 use super::window::{self, SpeedLaw, Window, WindowError};
 use crate::Error;
+use crate::case::bounds::MAX_STEP_TRAVEL_ELEMENTS;
 use crate::case::solver::Fidelity;
 use crate::case::vehicle::{TyreKind, VehicleSpec};
 use crate::case::{Case, CaseError, build};
@@ -58,6 +59,45 @@ pub struct Prepared {
 /// unconditionally stable and adds no damping — and keep their
 /// quasi-static contribution.
 pub const RESOLVED_FREQUENCY_HZ: f64 = 80.0;
+
+/// Refuses a time step in which the tyre contacts travel more than
+/// [`MAX_STEP_TRAVEL_ELEMENTS`] of a beam element at the highest speed
+/// (issue 15: at 1e6 km/h the train crossed the bridge in one step and the
+/// run reported zero deflection). Blames `solver.dt_s` when it is given,
+/// else the speed.
+fn check_step_travel(
+    v: &crate::case::Validator<'_>,
+    train: &crate::case::train::TrainSpec,
+    dt_given: bool,
+    dt: f64,
+    element_length_m: f64,
+) -> Result<(), CaseError> {
+    let (key, speed_kmh) = match &train.speed_profile {
+        Some(p) => (
+            "train.speed_profile.speed_kmh",
+            p.speed_kmh.iter().copied().fold(0.0, f64::max),
+        ),
+        None => ("train.speed_kmh", train.speed_kmh),
+    };
+    let travel_m = speed_kmh / 3.6 * dt;
+    let max_m = MAX_STEP_TRAVEL_ELEMENTS * element_length_m;
+    if travel_m <= max_m {
+        return Ok(());
+    }
+    let (key, value) = if dt_given {
+        ("solver.dt_s", dt.to_string())
+    } else {
+        (key, speed_kmh.to_string())
+    };
+    Err(v.error(
+        key,
+        value,
+        format!(
+            "at {speed_kmh} km/h the tyre contacts move {travel_m:.3} m in a step of {dt} s, more than {MAX_STEP_TRAVEL_ELEMENTS} of an element (bridge.element_length_m = {element_length_m} m): use a smaller solver.dt_s (at most {:.3e} s), a lower speed or longer elements",
+            max_m / (speed_kmh / 3.6)
+        ),
+    ))
+}
 
 /// Default time step: Δt = 1/(20 f), f the highest retained bridge mode or
 /// vehicle natural frequency but at most [`RESOLVED_FREQUENCY_HZ`], clamped
@@ -250,6 +290,15 @@ impl Prepared {
                 default_dt_s(f_bridge.max(f_vehicle))
             }
         };
+        if let Some(b) = &spec.bridge {
+            check_step_travel(
+                &v,
+                train_spec,
+                solver.dt_s.is_some(),
+                dt,
+                b.element_length_m,
+            )?;
+        }
         let law = match &train_spec.speed_profile {
             None => SpeedLaw::Constant(train_spec.speed_kmh / 3.6),
             Some(p) => {

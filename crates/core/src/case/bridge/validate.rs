@@ -1,6 +1,7 @@
 //! Checks of `[bridge]` that serde cannot express: ranges, list lengths,
 //! references, a rough node count before meshing.
 
+use crate::case::bounds::{MAX_PIER_HEIGHT_M, MAX_SPAN_M, MAX_STRUCTURE_M, MAX_TRACK_LENGTH_M};
 use crate::case::{CaseError, CaseSpec, Validator, sections};
 use crate::fe::{Continuity, MAX_NODES, Restraint, SupportKind};
 
@@ -33,8 +34,15 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
         "must list at least one span length in metres",
     )?;
     for (i, l) in b.spans_m.iter().enumerate() {
-        v.positive(&format!("bridge.spans_m[{i}]"), *l, len)?;
+        v.positive_at_most(&format!("bridge.spans_m[{i}]"), *l, MAX_SPAN_M, len)?;
     }
+    let total: f64 = b.spans_m.iter().sum();
+    v.check(
+        total <= MAX_TRACK_LENGTH_M,
+        "bridge.spans_m",
+        format!("{} spans of {total} m in all", b.spans_m.len()),
+        format!("must be spans of at most {MAX_TRACK_LENGTH_M} m together"),
+    )?;
     sections::check_ref(spec, v, "bridge.track_beam_section", &b.track_beam_section)?;
     v.check(
         b.track_beams == 1 || b.track_beams == 2,
@@ -50,16 +58,26 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
                 "is required with track_beams = 2 (centre distance in metres)",
             ));
         }
-        (_, Some(s)) => v.positive("bridge.beam_spacing_m", s, len)?,
+        (_, Some(s)) => v.positive_at_most("bridge.beam_spacing_m", s, MAX_STRUCTURE_M, len)?,
         _ => {}
     }
-    v.positive("bridge.element_length_m", b.element_length_m, len)?;
-    v.opt_positive(
-        "bridge.running_surface_height_m",
-        b.running_surface_height_m,
+    v.positive_at_most(
+        "bridge.element_length_m",
+        b.element_length_m,
+        MAX_STRUCTURE_M,
         len,
     )?;
-    v.opt_positive("bridge.half_width_m", b.half_width_m, len)?;
+    for (key, x) in [
+        (
+            "bridge.running_surface_height_m",
+            b.running_surface_height_m,
+        ),
+        ("bridge.half_width_m", b.half_width_m),
+    ] {
+        if let Some(x) = x {
+            v.positive_at_most(key, x, MAX_STRUCTURE_M, len)?;
+        }
+    }
     if let (Some(s), Some(hw)) = (b.beam_spacing_m, b.half_width_m) {
         v.check(
             s > 2.0 * hw,
@@ -91,7 +109,12 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
                 format!("must give one height for all piers or one per pier support ({n_piers})"),
             )?;
             for (i, h) in p.heights_m.iter().enumerate() {
-                v.positive(&format!("bridge.piers.heights_m[{i}]"), *h, len)?;
+                v.positive_at_most(
+                    &format!("bridge.piers.heights_m[{i}]"),
+                    *h,
+                    MAX_PIER_HEIGHT_M,
+                    len,
+                )?;
             }
             sections::check_ref(spec, v, "bridge.piers.section", &p.section)?;
             v.non_negative("bridge.piers.cap_height_m", p.cap_height_m, len)?;

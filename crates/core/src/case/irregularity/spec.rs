@@ -41,8 +41,12 @@ pub const DEFAULT_WAVELENGTH_MIN_M: f64 = 0.5;
 pub const DEFAULT_WAVELENGTH_MAX_M: f64 = 100.0;
 /// Default number of frequencies of the trigonometric series.
 pub const DEFAULT_N_FREQUENCIES: u32 = 1000;
-/// Largest accepted number of frequencies of the trigonometric series.
-pub const MAX_N_FREQUENCIES: u32 = 1_000_000;
+/// Largest accepted number of frequencies of the trigonometric series:
+/// 100 times the default. The synthesis costs one sine per frequency and
+/// profile sample, so 10⁶ took a minute on a 22 m bridge and would take
+/// hours on the longest track allowed; 10⁵ resolve any spectrum finer
+/// than its sampling needs.
+pub const MAX_N_FREQUENCIES: u32 = 100_000;
 
 /// Declares the spec struct of a random spectrum with the shared sampling
 /// keys appended, and its [`Sampling`] accessor.

@@ -107,7 +107,12 @@ impl IrregularitySpec {
                     "must name a CSV file with columns x_m and one or more path names",
                 )?;
                 v.non_negative(&key("amplitude_scale"), s.amplitude_scale, "a factor")?;
-                v.finite(&key("x_offset_m"), s.x_offset_m)
+                v.magnitude_at_most(
+                    &key("x_offset_m"),
+                    s.x_offset_m,
+                    crate::case::bounds::MAX_TRACK_COORDINATE_M,
+                    "a track position in metres",
+                )
             }
         }
     }

@@ -4,6 +4,7 @@
 
 use super::select::Collection;
 use super::spec::{BodySpec, ConnectionSpec, VehicleSpec};
+use crate::case::bounds::{MAX_VEHICLE_COORDINATE_M, MAX_VEHICLE_LENGTH_M};
 use crate::case::deser::join_path;
 use crate::case::suggest::closest;
 use crate::case::{CaseError, Validator};
@@ -19,7 +20,12 @@ impl VehicleSpec {
             "\"\"",
             "must name the vehicle",
         )?;
-        v.positive(&at("length_m"), self.length_m, "a length in metres")?;
+        v.positive_at_most(
+            &at("length_m"),
+            self.length_m,
+            MAX_VEHICLE_LENGTH_M,
+            "a length in metres",
+        )?;
         v.non_negative(
             &at("passengers.standard_kg"),
             self.passengers.standard_kg,
@@ -54,6 +60,15 @@ impl VehicleSpec {
         }
         for (i, t) in self.tyres.iter().enumerate() {
             self.check_body(v, &at(&format!("tyres[{i}].body")), &t.body)?;
+            finite3(v, &at(&format!("tyres[{i}].contact_m")), t.contact_m)?;
+            for (j, dx) in t.x_offsets_m.iter().enumerate() {
+                v.magnitude_at_most(
+                    &at(&format!("tyres[{i}].x_offsets_m[{j}]")),
+                    *dx,
+                    MAX_VEHICLE_COORDINATE_M,
+                    "an offset in metres",
+                )?;
+            }
             check_not_a_group(
                 v,
                 &at(&format!("tyres[{i}].name")),
@@ -244,10 +259,14 @@ pub(super) fn one_of<'a>(
 
 pub(super) fn finite3(v: &Validator<'_>, p: &str, x: [f64; 3]) -> Result<(), CaseError> {
     v.check(
-        x.iter().all(|c| c.is_finite()),
+        x.iter()
+            .all(|c| c.is_finite() && c.abs() <= MAX_VEHICLE_COORDINATE_M),
         p,
         format!("{x:?}"),
-        "must be three finite coordinates in metres",
+        format!(
+            "must be three finite coordinates in metres, each from -{m} to {m}",
+            m = MAX_VEHICLE_COORDINATE_M
+        ),
     )
 }
 
