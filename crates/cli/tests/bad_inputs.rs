@@ -43,7 +43,25 @@ fn variant(from: &str, to: &str) -> String {
 fn assert_input_error(cmd: &str, text: &str, needles: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     let file = write(dir.path(), "case.toml", text);
-    let (status, stdout, stderr) = run(cmd, &file);
+    let (status, stdout, stderr) = if cmd == "run" {
+        // Nothing is written on error: `--out` is not even created.
+        let out_dir = dir.path().join("out");
+        let out = Command::new(bin())
+            .arg(cmd)
+            .arg(&file)
+            .arg("--out")
+            .arg(&out_dir)
+            .output()
+            .unwrap();
+        assert!(!out_dir.exists(), "{cmd}: created {}", out_dir.display());
+        (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    } else {
+        run(cmd, &file)
+    };
     assert_eq!(status, 2, "{cmd}: status {status}, stderr: {stderr}");
     assert!(stdout.is_empty(), "{cmd}: wrote on stdout: {stdout}");
     assert!(

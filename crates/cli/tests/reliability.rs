@@ -127,5 +127,75 @@ fn absurd_speeds_and_distances_are_refused_naming_the_key() {
         assert_eq!(out.status.code(), Some(2), "{set}: {err}");
         assert!(err.contains(key) && err.contains(range), "{set}: {err}");
         assert!(err.contains("case.toml"), "{set}: {err}");
+        assert!(!out_dir.exists(), "{set}: --out was created");
+    }
+}
+
+#[test]
+fn run_out_naming_a_file_is_bad_input_and_a_fifo_input_does_not_block() {
+    // `run --out FILE` exited 1 where `sweep` exits 2; a FIFO as vehicle
+    // file blocked forever.
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(dir.path(), "case.toml", &small_train_case(""));
+    let not_dir = write(dir.path(), "taken", "x");
+    let out = cli(&[
+        "run".as_ref(),
+        file.as_os_str(),
+        "--out".as_ref(),
+        not_dir.as_os_str(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("not a directory"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert_eq!(std::fs::read(&not_dir).unwrap(), b"x");
+    let fifo = dir.path().join("fifo.toml");
+    if Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .is_ok_and(|s| s.success())
+    {
+        let case = small_train_case("").replace(
+            &format!(
+                "{:?}",
+                Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../../cases/vehicles/seed003_single_axle_13dof.toml")
+                    .display()
+                    .to_string()
+            ),
+            &format!("{:?}", fifo.display().to_string()),
+        );
+        assert!(case.contains("fifo.toml"));
+        let file = write(dir.path(), "fifo-case.toml", &case);
+        let out_dir = dir.path().join("out");
+        let mut child = Command::new(bin())
+            .args([
+                "run".as_ref(),
+                file.as_os_str(),
+                "--out".as_ref(),
+                out_dir.as_os_str(),
+            ])
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let t0 = std::time::Instant::now();
+        while child.try_wait().unwrap().is_none() {
+            if t0.elapsed().as_secs() > 60 {
+                child.kill().unwrap();
+                panic!("a FIFO input blocked the run");
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        let out = child.wait_with_output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+        assert!(
+            text(&out.stderr).contains("not a regular file"),
+            "{}",
+            text(&out.stderr)
+        );
+        assert!(!out_dir.exists());
     }
 }

@@ -4,7 +4,7 @@
 
 use super::UsageError;
 use Align::{Left as L, Right as R};
-use monorail_vbi_core::app::job::{run_case, write_summary};
+use monorail_vbi_core::app::job::{create_parent_dir, run_case, write_summary};
 use monorail_vbi_core::app::run_log::{LogLevel, RunLogOptions};
 use monorail_vbi_core::case::Case;
 use monorail_vbi_core::case::overrides::parse_value;
@@ -81,9 +81,17 @@ pub fn run(args: Args) -> super::CliResult {
         McapArg::Summary => Some(LogLevel::Summary),
         McapArg::Full => Some(LogLevel::Full),
     };
-    if let Some(dir) = &args.out {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", dir.display()))?;
+    // --out is created only when the run starts writing (after the case is
+    // read and prepared), so a bad input leaves no directory behind.
+    if let Some(dir) = &args.out
+        && dir.exists()
+        && !dir.is_dir()
+    {
+        return Err(UsageError(format!(
+            "--out {}: exists and is not a directory",
+            dir.display()
+        ))
+        .into());
     }
     let log = match (&mcap_path, level) {
         (Some(p), Some(level)) => Some((
@@ -98,7 +106,9 @@ pub fn run(args: Args) -> super::CliResult {
     };
     let out = run_case(&case, log)?;
     if let Some(dir) = &args.out {
-        write_summary(&dir.join("summary.json"), &out.summary)?;
+        let path = dir.join("summary.json");
+        create_parent_dir(&path)?;
+        write_summary(&path, &out.summary)?;
     }
     if args.json {
         println!(

@@ -30,7 +30,12 @@ pub fn run_case(case: &Case, log: Option<(&Path, RunLogOptions)>) -> Result<RunO
     let prepared = Prepared::new(case)?;
     let runner = Runner::new(&prepared)?;
     let mut sink = match log {
-        Some((path, opts)) => Some(RunLog::create(path, &prepared, runner.probes(), &opts)?),
+        Some((path, opts)) => {
+            // The log's directory is made only now, when the case has been
+            // read and prepared: a bad input leaves nothing behind.
+            create_parent_dir(path)?;
+            Some(RunLog::create(path, &prepared, runner.probes(), &opts)?)
+        }
         None => None,
     };
     let result = runner.run(
@@ -47,6 +52,19 @@ pub fn run_case(case: &Case, log: Option<(&Path, RunLogOptions)>) -> Result<RunO
         summary,
         log,
     })
+}
+
+/// Creates the directory `path` is to be written in, if it is missing.
+pub fn create_parent_dir(path: &Path) -> Result<(), OutputError> {
+    match path.parent() {
+        Some(dir) if !dir.as_os_str().is_empty() => {
+            std::fs::create_dir_all(dir).map_err(|e| OutputError::Write {
+                path: dir.display().to_string(),
+                message: e.to_string(),
+            })
+        }
+        _ => Ok(()),
+    }
 }
 
 /// Writes `summary` as pretty JSON to `path`, atomically (temporary file in

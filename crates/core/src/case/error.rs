@@ -157,11 +157,43 @@ impl From<MeasuredError> for CaseError {
     }
 }
 
+/// Longest value echoed in an error, characters.
+const MAX_ECHO_VALUE: usize = 120;
+/// Longest line of a parser message echoed in an error, characters.
+const MAX_ECHO_LINE: usize = 300;
+
+/// `s` cut to `max` characters with an ellipsis: an error never echoes a
+/// whole 200 kB line or value.
+fn shorten(s: &str, max: usize) -> std::borrow::Cow<'_, str> {
+    match s.char_indices().nth(max) {
+        None => s.into(),
+        Some((cut, _)) => {
+            let n = s.chars().count();
+            format!("{}… ({n} characters)", &s[..cut]).into()
+        }
+    }
+}
+
+/// Each line of `s` cut as by [`shorten`].
+fn shorten_lines(s: &str) -> std::borrow::Cow<'_, str> {
+    if s.lines().all(|l| l.len() <= MAX_ECHO_LINE) {
+        return s.into();
+    }
+    let lines: Vec<_> = s.lines().map(|l| shorten(l, MAX_ECHO_LINE)).collect();
+    lines.join("\n").into()
+}
+
 impl fmt::Display for CaseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CaseError::Io { file, message } => write!(f, "{file}: cannot read the file: {message}"),
-            CaseError::Syntax { file, message } => write!(f, "{file}: syntax error: {message}"),
+            CaseError::Io { file, message } => write!(
+                f,
+                "{file}: cannot read the file: {}",
+                shorten_lines(message)
+            ),
+            CaseError::Syntax { file, message } => {
+                write!(f, "{file}: syntax error: {}", shorten_lines(message))
+            }
             CaseError::UnknownKey {
                 file,
                 path,
@@ -181,13 +213,43 @@ impl fmt::Display for CaseError {
                 file,
                 path,
                 message,
-            } => write!(f, "{file}: key `{path}`: {message}"),
+            } => write!(f, "{file}: key `{path}`: {}", shorten_lines(message)),
             CaseError::Invalid {
                 file,
                 path,
                 value,
                 allowed,
-            } => write!(f, "{file}: key `{path}` = {value}: {allowed}"),
+            } => write!(
+                f,
+                "{file}: key `{path}` = {}: {}",
+                shorten(value, MAX_ECHO_VALUE),
+                shorten_lines(allowed)
+            ),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::case::Case;
+
+    #[test]
+    fn errors_do_not_echo_huge_lines_or_values() {
+        // A 200 kB line was echoed whole by the syntax error.
+        let long = "x".repeat(200_000);
+        let e = Case::from_toml_str(&format!("title = {long}\n"), "c.toml", ".").unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.len() < 2000, "{} characters", msg.len());
+        assert!(msg.contains("c.toml") && msg.contains('…'), "{msg}");
+        let e = crate::case::CaseError::invalid("c.toml", "title", &long, "too long");
+        let msg = e.to_string();
+        assert!(
+            msg.contains("… (200000 characters): too long"),
+            "{}",
+            &msg[..200]
+        );
+        // Short messages are untouched.
+        let e = crate::case::CaseError::invalid("c.toml", "a.b", 1.5, "must be 2");
+        assert_eq!(e.to_string(), "c.toml: key `a.b` = 1.5: must be 2");
     }
 }

@@ -14,10 +14,11 @@ pub(crate) fn parse_toml(text: &str, label: &str) -> Result<toml::Table, CaseErr
 
 /// Reads and parses a TOML file.
 pub fn read_toml_file(path: &Path, label: &str) -> Result<toml::Table, CaseError> {
-    let text = std::fs::read_to_string(path).map_err(|e| CaseError::Io {
-        file: label.to_string(),
-        message: e.to_string(),
-    })?;
+    let text = crate::table::input::read_input_text(path, crate::table::input::MAX_TOML_BYTES)
+        .map_err(|e| CaseError::Io {
+            file: label.to_string(),
+            message: e.to_string(),
+        })?;
     parse_toml(&text, label)
 }
 
@@ -62,7 +63,7 @@ pub(crate) fn resolve_includes(
                 file: label.to_string(),
                 path: "train.vehicle_file".into(),
                 message: format!(
-                    "invalid type: {}, expected a string (path of a vehicle TOML file, relative to the case file)",
+                    "invalid type: {} `{v}`, expected a string (path of a vehicle TOML file, relative to the case file)",
                     v.type_str()
                 ),
             });
@@ -78,6 +79,18 @@ pub(crate) fn resolve_includes(
                 ),
                 other => other,
             })?;
+        if vehicle.is_empty() {
+            // Else the first missing key would be reported against the case.
+            return Err(CaseError::invalid(
+                label,
+                "train.vehicle_file",
+                format!("\"{written}\""),
+                format!(
+                    "the vehicle file {} is empty: it must describe a car (name, length_m, [bodies.<name>], ...; see docs/case-format.md)",
+                    path.display()
+                ),
+            ));
+        }
         if let Some(toml::Value::Table(mut inline)) = tree.remove("vehicle") {
             // `[vehicle.tyres.<name or group>]` patch the file's entries.
             super::vehicle::select::apply_patches(&mut vehicle, &mut inline, label)?;
@@ -180,6 +193,42 @@ mod tests {
         let c: toml::Table = "x = 60.0\n[t]\nb = \"s\"\na = 1.0\n".parse().unwrap();
         assert_ne!(hash_table(&a), hash_table(&b));
         assert_eq!(hash_table(&a), hash_table(&c));
+    }
+
+    fn case_with_vehicle(dir: &Path, vehicle_file: &str) -> Result<crate::case::Case, CaseError> {
+        crate::case::Case::from_toml_str(
+            &format!(
+                "{}\n[train]\nvehicle_file = {vehicle_file}\nspeed_kmh = 60\n",
+                crate::case::bridge::MINIMAL_BRIDGE_TOML
+            ),
+            "c.toml",
+            dir,
+        )
+    }
+
+    #[test]
+    fn bad_vehicle_files_are_named_with_their_value() {
+        let dir = tempfile::tempdir().unwrap();
+        // An empty vehicle file was reported as `vehicle.name` missing in
+        // the case; `vehicle_file = 42` named no value.
+        std::fs::write(dir.path().join("empty.toml"), "").unwrap();
+        let e = case_with_vehicle(dir.path(), "\"empty.toml\"").unwrap_err();
+        assert_eq!(e.path(), Some("train.vehicle_file"), "{e}");
+        assert!(e.to_string().contains("empty.toml is empty"), "{e}");
+        let e = case_with_vehicle(dir.path(), "42").unwrap_err();
+        assert_eq!(e.path(), Some("train.vehicle_file"), "{e}");
+        assert!(e.to_string().contains("integer `42`"), "{e}");
+        // A FIFO is refused at once (reading it blocked forever).
+        let fifo = dir.path().join("fifo.toml");
+        let made = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .is_ok_and(|s| s.success());
+        if made {
+            let e = case_with_vehicle(dir.path(), "\"fifo.toml\"").unwrap_err();
+            assert_eq!(e.path(), Some("train.vehicle_file"), "{e}");
+            assert!(e.to_string().contains("not a regular file"), "{e}");
+        }
     }
 
     #[test]

@@ -53,6 +53,9 @@ use std::path::{Path, PathBuf};
 /// The current (and only) case format version.
 pub const SCHEMA_VERSION: u32 = 1;
 
+/// Longest `title`, characters (a 300 MB title took 4 GB).
+pub const MAX_TITLE_CHARS: usize = 1000;
+
 /// A whole case as written in a TOML file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -124,6 +127,12 @@ impl CaseSpec {
             "schema_version",
             self.schema_version,
             format!("this version of monorail-vbi reads schema_version = {SCHEMA_VERSION}"),
+        )?;
+        v.check(
+            self.title.chars().count() <= MAX_TITLE_CHARS,
+            "title",
+            format!("a text of {} characters", self.title.chars().count()),
+            format!("must be at most {MAX_TITLE_CHARS} characters"),
         )?;
         match (&self.bridge, &self.rigid_track) {
             (Some(_), Some(_)) => {

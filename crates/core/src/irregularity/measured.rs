@@ -102,10 +102,11 @@ pub const MAX_ABS_X_M: f64 = 100_000.0;
 /// Reads and checks a CSV profile file.
 pub fn read_csv(path: &Path) -> Result<MeasuredProfile, MeasuredError> {
     let label = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| MeasuredError::Io {
-        file: label.clone(),
-        source,
-    })?;
+    let text = crate::table::input::read_input_text(path, crate::table::input::MAX_CSV_BYTES)
+        .map_err(|source| MeasuredError::Io {
+            file: label.clone(),
+            source,
+        })?;
     parse_csv(&text, &label)
 }
 

@@ -95,10 +95,11 @@ impl Grid {
     pub fn from_file(path: impl AsRef<Path>) -> Result<Grid, SweepError> {
         let path = path.as_ref();
         let label = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| CaseError::Io {
-            file: label.clone(),
-            message: e.to_string(),
-        })?;
+        let text = crate::table::input::read_input_text(path, crate::table::input::MAX_TOML_BYTES)
+            .map_err(|e| CaseError::Io {
+                file: label.clone(),
+                message: e.to_string(),
+            })?;
         // An empty parent (a bare file name) joins to the bare base case name.
         let dir = path.parent().unwrap_or(Path::new(""));
         Self::from_toml_str(&text, &label, dir)

@@ -168,7 +168,10 @@ impl NumericCsv {
     /// Reads the file at `path` (whole: the rows hold numbers, which take
     /// about as much memory as their text) and its header.
     pub fn open(path: &Path, options: CsvOptions) -> Result<NumericCsv, CsvError> {
-        Self::from_bytes(std::fs::read(path)?, options)
+        Self::from_bytes(
+            super::input::read_input(path, super::input::MAX_CSV_BYTES)?,
+            options,
+        )
     }
 
     /// A CSV given as text, and its header.
