@@ -124,6 +124,6 @@ fn write_atomically(
     if let Err(e) = write(&mut file) {
         return Err(anyhow::anyhow!("cannot write {}: {e}", out.display()).into());
     }
-    file.commit_synced()?;
+    file.commit()?;
     Ok(())
 }

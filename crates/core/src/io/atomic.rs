@@ -3,7 +3,11 @@
 //!
 //! An [`AtomicFile`] writes `.<name>.<random>.tmp` in the target's directory
 //! (so the rename never crosses a file system), buffered; [`AtomicFile::commit`]
-//! flushes it and renames it onto the target. Until then nothing exists at
+//! flushes it, syncs its data to the disk, renames it onto the target and
+//! syncs the directory, so that after a power loss the target is either
+//! its old version or the whole new file, never an empty or partial one
+//! (a rename can reach the disk before the data it names). Until then
+//! nothing exists at
 //! the target (or its previous version stays); dropped uncommitted (an
 //! error, a panic, a cancelled sweep), it removes its temporary. A killed
 //! process can leave a temporary behind: [`is_temporary`] recognizes them,
@@ -70,19 +74,11 @@ impl AtomicFile {
         &self.path
     }
 
-    /// Flushes the temporary and renames it onto the final path. On failure
-    /// the temporary is removed and the final path is untouched.
+    /// Flushes the temporary, syncs it, renames it onto the final path and
+    /// syncs the directory. On failure the temporary is removed and the
+    /// final path is untouched (or, if only the directory sync failed, the
+    /// new file is in place and the error says so).
     pub fn commit(self) -> Result<(), OutputError> {
-        self.finish(false)
-    }
-
-    /// [`AtomicFile::commit`], with the data synced to the disk before the
-    /// rename (the sweep's results and manifest, `profile`'s CSV).
-    pub fn commit_synced(self) -> Result<(), OutputError> {
-        self.finish(true)
-    }
-
-    fn finish(self, sync: bool) -> Result<(), OutputError> {
         let err = |m: String| OutputError::Write {
             path: self.path.display().to_string(),
             message: m,
@@ -91,12 +87,30 @@ impl AtomicFile {
             .temp
             .into_inner()
             .map_err(|e| err(e.error().to_string()))?;
-        if sync {
-            file.as_file().sync_all().map_err(|e| err(e.to_string()))?;
-        }
+        file.as_file()
+            .sync_all()
+            .map_err(|e| err(format!("cannot sync the temporary file: {e}")))?;
         // On failure the temporary is dropped, which removes it.
         file.persist(&self.path)
             .map_err(|e| err(format!("cannot rename the temporary file: {}", e.error)))?;
+        sync_dir(&self.path).map_err(|e| err(format!("cannot sync its directory: {e}")))
+    }
+}
+
+/// Syncs the directory holding `path`, so that a rename into it is durable
+/// (POSIX: fsync of the directory). Elsewhere a no-op.
+pub fn sync_dir(path: &Path) -> std::io::Result<()> {
+    #[cfg(unix)]
+    {
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        std::fs::File::open(dir)?.sync_all()
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = path;
         Ok(())
     }
 }
@@ -166,10 +180,11 @@ pub(crate) mod tests {
         drop(f);
         assert!(!p.exists());
         assert!(entries(dir.path()).is_empty());
-        for commit in [AtomicFile::commit, AtomicFile::commit_synced] {
+        // Written, then overwritten.
+        for _ in 0..2 {
             let mut f = AtomicFile::create(&p).unwrap();
             f.write_all(b"y\n").unwrap();
-            commit(f).unwrap();
+            f.commit().unwrap();
             assert_eq!(std::fs::read(&p).unwrap(), b"y\n");
             assert_eq!(entries(dir.path()), ["a.csv"]);
         }

@@ -655,6 +655,48 @@ pub fn flatten_toml(tree: &toml::Table) -> BTreeMap<String, String> {
     out
 }
 
+/// Checks that the MCAP file at `path` is complete: it starts with the
+/// MCAP magic, ends with a footer and its magic, and its summary section
+/// (which [`McapLog::finish`] always writes) parses, with statistics.
+/// Returns the message count from the statistics. Only the start and the
+/// summary are read (seeking), not the whole file.
+///
+/// A truncated, empty or foreign file fails with the reader's reason:
+/// `sweep --resume` reruns a case whose log fails this.
+pub fn verify_file(path: &Path) -> Result<u64, String> {
+    use ::mcap::sans_io::{SummaryReadEvent, SummaryReader, SummaryReaderOptions};
+    use std::io::Read;
+    let mut f = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let size = f.metadata().map_err(|e| e.to_string())?.len();
+    let mut magic = [0u8; 8];
+    f.read_exact(&mut magic)
+        .map_err(|_| format!("{size} bytes: too short for an MCAP file"))?;
+    if magic[..] != *::mcap::MAGIC {
+        return Err("does not start with the MCAP magic".into());
+    }
+    let mut reader =
+        SummaryReader::new_with_options(SummaryReaderOptions::default().with_file_size(size));
+    while let Some(event) = reader.next_event() {
+        match event.map_err(|e| format!("unreadable summary or footer: {e}"))? {
+            SummaryReadEvent::ReadRequest(n) => {
+                let read = f.read(reader.insert(n)).map_err(|e| e.to_string())?;
+                reader.notify_read(read);
+            }
+            SummaryReadEvent::SeekRequest(to) => {
+                let pos = f.seek(to).map_err(|e| e.to_string())?;
+                reader.notify_seeked(pos);
+            }
+        }
+    }
+    let summary = reader
+        .finish()
+        .ok_or("no summary section (the file was not finished)")?;
+    let stats = summary
+        .stats
+        .ok_or("no statistics in the summary (the file was not finished)")?;
+    Ok(stats.message_count)
+}
+
 /// Decimates a stream of step times to a fixed rate of simulation time
 /// (e.g. `/scene` at 30 Hz from 1 kHz steps): due at the first step of
 /// every period, deterministic.

@@ -18,7 +18,7 @@ use super::results::{ResultsWriter, toml_json};
 use super::runner::{CaseRunner, McapRequest};
 use std::collections::{HashMap, HashSet};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant, SystemTime};
@@ -209,6 +209,26 @@ fn prepare_out_dir(options: &SweepOptions) -> Result<Prepared, SweepError> {
     }
 }
 
+/// Whether the MCAP log of a finished case can be kept by a resumed sweep:
+/// it exists and is complete ([`crate::io::mcap::verify_file`]: magic,
+/// footer, summary). A broken one (truncated by a full disk or a power
+/// loss) is noted in `warnings` and its case runs again.
+fn kept_log_is_whole(path: &Path, warnings: &mut Vec<String>) -> bool {
+    if !path.is_file() {
+        return false;
+    }
+    match crate::io::mcap::verify_file(path) {
+        Ok(_) => true,
+        Err(why) => {
+            warnings.push(format!(
+                "{} is unreadable ({why}): its case runs again",
+                path.display()
+            ));
+            false
+        }
+    }
+}
+
 /// Runs the cases of `options.shard` of `grid` through `runner` and writes
 /// the results into `options.out_dir`.
 ///
@@ -281,7 +301,8 @@ pub fn run(
                     McapMode::None => true,
                     mode => {
                         e.mcap == mode.name()
-                            && (e.outcome == Outcome::Failed || ctx.mcap_path(&e.case_id).is_file())
+                            && (e.outcome == Outcome::Failed
+                                || kept_log_is_whole(&ctx.mcap_path(&e.case_id), &mut st.warnings))
                     }
                 };
             if matches {

@@ -13,7 +13,7 @@ pub(crate) fn create(path: &Path) -> Result<AtomicFile, SweepError> {
 
 /// Syncs, then renames `file` onto its final path.
 pub(crate) fn commit(file: AtomicFile) -> Result<(), SweepError> {
-    file.commit_synced().map_err(output_error)
+    file.commit().map_err(output_error)
 }
 
 /// An output error as a sweep error (`<path>: <message>`).

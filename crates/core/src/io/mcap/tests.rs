@@ -347,3 +347,28 @@ fn throttle_fires_once_per_period_of_simulation_time() {
     let mut every = Throttle::hz(0.0);
     assert!(every.due(0) && every.due(1) && every.due(2));
 }
+
+#[test]
+fn verify_accepts_a_finished_log_and_refuses_truncated_ones() {
+    let d = dir();
+    let path = d.path().join("v.mcap");
+    let mut log = McapLog::create(&path, &LogOptions::default()).unwrap();
+    let flat = log.add_flat_channel("/flat", &two_field()).unwrap();
+    for i in 0..100u64 {
+        log.write_values(&flat, i * 1000, &[i as f64, 1.0]).unwrap();
+    }
+    log.finish().unwrap();
+    assert_eq!(verify_file(&path), Ok(100));
+    let bytes = fs::read(&path).unwrap();
+    // Cut anywhere (a power loss, a full disk), down to an empty file.
+    for keep in [bytes.len() - 1, bytes.len() - 8, bytes.len() / 2, 8, 3, 0] {
+        fs::write(&path, &bytes[..keep]).unwrap();
+        assert!(
+            verify_file(&path).is_err(),
+            "kept {keep} of {} bytes",
+            bytes.len()
+        );
+    }
+    fs::write(&path, b"not an mcap file at all, but long enough").unwrap();
+    assert!(verify_file(&path).is_err());
+}

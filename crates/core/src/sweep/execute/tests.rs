@@ -661,3 +661,64 @@ fn a_second_sweep_on_a_locked_directory_is_refused_with_the_holders_pid() {
     go(&g, &fake, &resume).unwrap();
     assert_eq!(read(&out.join(LOCK)).trim(), std::process::id().to_string());
 }
+
+#[test]
+fn resume_reruns_a_case_whose_mcap_is_truncated_or_empty() {
+    // A truncated MCAP was kept (manifest `ok`, file unreadable); after a
+    // power loss an un-synced rename can leave a zero-length file.
+    let d = Dir::new();
+    let g = d.grid(GRID).unwrap();
+    let (full, part) = (d.path().join("full"), d.path().join("part"));
+    go(
+        &g,
+        &FakeRunner::default(),
+        &options(&full, 1, McapMode::Summary),
+    )
+    .unwrap();
+    go(
+        &g,
+        &FakeRunner::default(),
+        &options(&part, 1, McapMode::Summary),
+    )
+    .unwrap();
+    let ids: Vec<String> = (0..6)
+        .map(|k| g.case_id(k, &g.case(k).unwrap().input_hash()))
+        .collect();
+    let mcap = |id: &str| part.join(CASES_DIR).join(format!("{id}.mcap"));
+    let bytes = std::fs::read(mcap(&ids[2])).unwrap();
+    std::fs::write(mcap(&ids[2]), &bytes[..bytes.len() / 2]).unwrap();
+    std::fs::write(mcap(&ids[4]), b"").unwrap();
+
+    let log = d.path().join("runs.log");
+    let runner = FakeRunner {
+        run_log: Some(log.clone()),
+        ..FakeRunner::default()
+    };
+    let mut o = options(&part, 1, McapMode::Summary);
+    o.resume = true;
+    let r = go(&g, &runner, &o).unwrap();
+    assert_eq!((r.counts.ok, r.counts.resumed), (6, 4));
+    let mut ran = log_lines(&log);
+    ran.sort();
+    let mut expected: Vec<String> = [2, 4]
+        .iter()
+        .map(|&k| g.case(k).unwrap().input_hash())
+        .collect();
+    expected.sort();
+    assert_eq!(ran, expected, "only the broken logs ran again");
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.contains(&ids[2]) && w.contains("unreadable")),
+        "{:?}",
+        r.warnings
+    );
+    for id in &ids {
+        assert_eq!(
+            std::fs::read(mcap(id)).unwrap(),
+            std::fs::read(full.join(CASES_DIR).join(format!("{id}.mcap"))).unwrap(),
+            "{id}"
+        );
+        crate::io::mcap::verify_file(&mcap(id)).unwrap();
+    }
+}
