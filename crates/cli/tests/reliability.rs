@@ -199,3 +199,49 @@ fn run_out_naming_a_file_is_bad_input_and_a_fifo_input_does_not_block() {
         assert!(!out_dir.exists());
     }
 }
+
+#[test]
+fn a_run_beyond_the_memory_budget_is_refused_before_it_starts() {
+    // dt_s = 1e-6 with max_steps = 1e8 grew to 2.7 GB in 13 s and aborted
+    // (exit 134), leaving a temporary MCAP. Here 6e7 steps of 1e-6 s, within
+    // max_steps, would need tens of GB.
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(dir.path(), "case.toml", &small_train_case(""));
+    let out_dir = dir.path().join("out");
+    let t0 = std::time::Instant::now();
+    let out = cli(&[
+        "run".as_ref(),
+        file.as_os_str(),
+        "--set".as_ref(),
+        "solver.dt_s=1e-6".as_ref(),
+        "--set".as_ref(),
+        "solver.max_steps=100000000".as_ref(),
+        "--set".as_ref(),
+        "solver.approach_m=1000".as_ref(),
+        "--out".as_ref(),
+        out_dir.as_os_str(),
+    ]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    for needle in [
+        "`solver.memory_budget_mb` = 4096",
+        "MB (",
+        "solver.dt_s",
+        "output.decimate",
+    ] {
+        assert!(err.contains(needle), "{needle} missing: {err}");
+    }
+    assert!(t0.elapsed().as_secs() < 30, "took {:?}", t0.elapsed());
+    assert!(!out_dir.exists());
+    // The budget is the case's to set: a tiny one refuses the default run.
+    let out = cli(&[
+        "run".as_ref(),
+        file.as_os_str(),
+        "--set".as_ref(),
+        "solver.memory_budget_mb=1".as_ref(),
+        "--out".as_ref(),
+        out_dir.as_os_str(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(!out_dir.exists());
+}

@@ -124,6 +124,15 @@ pub struct SolverSpec {
     /// zero force and touches down again when it is compressed).
     #[serde(default)]
     pub tyre_contact: TyreContactKind,
+    /// Memory a run may take, MB (default 4096): a run whose estimate
+    /// (steps × recorded channels, trajectory, profiles, MCAP buffers;
+    /// `simulate::memory`) exceeds it is refused before it starts.
+    #[serde(default = "default_memory_budget")]
+    pub memory_budget_mb: f64,
+}
+
+fn default_memory_budget() -> f64 {
+    4096.0
 }
 
 fn default_patch() -> f64 {
@@ -171,6 +180,7 @@ impl Default for SolverSpec {
             elimination: EliminationKind::Auto,
             tyre_patch_length_m: default_patch(),
             tyre_contact: TyreContactKind::Linear,
+            memory_budget_mb: default_memory_budget(),
         }
     }
 }
@@ -230,6 +240,12 @@ impl SolverSpec {
             0.0,
             2.0,
             "a length in metres",
+        )?;
+        v.positive_at_most(
+            &format!("{path}.memory_budget_mb"),
+            self.memory_budget_mb,
+            1e7,
+            "a memory size in MB",
         )?;
         v.in_range(
             &format!("{path}.static_step_m"),

@@ -2,6 +2,7 @@
 //! case, integrates the coupled system and collects results.
 
 pub mod car_window;
+pub mod memory;
 pub mod modes;
 pub mod prepare;
 pub mod record;

@@ -2,6 +2,7 @@
 //! its modes, the mode shapes along the track beams, the train, the
 //! observation points, the simulation window and the irregularity profiles.
 
+use super::memory;
 use super::record::{PointDef, observation_points};
 use super::vehicles::{BeamSection, check_fit};
 use super::window::{self, SpeedLaw, Window, WindowError};
@@ -320,6 +321,39 @@ impl Prepared {
         // and the run ends when its last tyre has left the judged spans.
         let start = modelled_x_m.0 - solver.approach_m - front;
         let exit = bridge_x_m.1 - rear;
+        // The memory budget, before the trajectory is allocated: at a
+        // constant speed the step count is known; with a speed profile the
+        // trajectory alone is bounded by max_steps here, the whole run below.
+        let size = |steps: u64, profile_samples: u64| memory::RunSize {
+            steps,
+            decimate: u64::from(spec.output.decimate),
+            channels: memory::RunSize::channels(
+                points.len(),
+                &train,
+                !matches!(solver.fidelity, Fidelity::Force),
+            ),
+            n_modes: modal.frequencies_hz.len() as u64,
+            decoupled: matches!(solver.fidelity, Fidelity::Decoupled),
+            profile_samples,
+        };
+        let budget = |s: memory::RunSize| {
+            memory::check(&s, solver.memory_budget_mb)
+                .map_err(|why| v.error("solver.memory_budget_mb", solver.memory_budget_mb, why))
+        };
+        let pre_steps = match &law {
+            SpeedLaw::Constant(speed) if *speed > 0.0 => {
+                let n = (((exit - start) / speed + solver.tail_s) / dt).ceil();
+                (n.min(solver.max_steps as f64)) as u64
+            }
+            _ => solver.max_steps,
+        };
+        match &law {
+            SpeedLaw::Constant(_) => budget(size(pre_steps, 0))?,
+            _ => budget(memory::RunSize {
+                channels: 0,
+                ..size(pre_steps, 0)
+            })?,
+        }
         let window = window::build(&law, start, exit, dt, solver.tail_s, solver.max_steps).map_err(
             |e| match e {
                 WindowError::TooManySteps { needed, max } => v.error(
@@ -354,6 +388,9 @@ impl Prepared {
             + 1.0;
         let request = spec.irregularity.request();
         let dx = irregularity::default_dx_m(&request);
+        let profile_samples =
+            ((x_hi - x_lo) / dx).max(0.0).ceil() as u64 * irregularity::TrackPath::ALL.len() as u64;
+        budget(size(window.position_m.len() as u64, profile_samples))?;
         let profiles = irregularity::generate(&request, x_lo, x_hi, dx)?;
         warnings.extend(profiles.info.notes.iter().cloned());
 
