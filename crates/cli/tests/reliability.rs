@@ -92,12 +92,12 @@ fn absurd_speeds_and_distances_are_refused_naming_the_key() {
         (
             "train.speed_kmh=1e6",
             "`train.speed_kmh` = 1000000",
-            "at most 600",
+            "at most 1000",
         ),
         (
             "train.speed_kmh=1e12",
             "`train.speed_kmh` = 1000000000000",
-            "at most 600",
+            "at most 1000",
         ),
         (
             "solver.approach_m=1e9",

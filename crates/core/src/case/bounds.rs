@@ -16,9 +16,10 @@ pub const MAX_CARS: u32 = 16;
 pub use super::irregularity::MAX_N_FREQUENCIES;
 
 /// Highest running speed, km/h. Straddle monorails run at up to about
-/// 100 km/h; 600 km/h is above the wheel-on-rail record (574.8 km/h), so no
-/// rubber-tyred vehicle is refused.
-pub const MAX_SPEED_KMH: f64 = 600.0;
+/// 100 km/h, the wheel-on-rail record is 574.8 km/h, maglev 603 km/h;
+/// 1000 km/h still admits the speed parameter α = 1 of the moving-force
+/// benchmark (2 f₁ L = 860 km/h on its 25 m beam, tests/coupled_cases.rs).
+pub const MAX_SPEED_KMH: f64 = 1000.0;
 
 /// Longest span, m (the longest monorail bridges, cable-stayed, have main
 /// spans of about 450 m).
@@ -149,7 +150,7 @@ mod tests {
         for (key, value, path) in [
             ("train.speed_kmh", "1e6", "train.speed_kmh"),
             ("train.speed_kmh", "1e12", "train.speed_kmh"),
-            ("train.speed_kmh", "601.0", "train.speed_kmh"),
+            ("train.speed_kmh", "1001.0", "train.speed_kmh"),
             ("train.cars", "100", "train.cars"),
             ("train.car_gap_m", "1e9", "train.car_gap_m"),
             ("solver.approach_m", "1e9", "solver.approach_m"),
@@ -181,7 +182,7 @@ mod tests {
         assert!(e.to_string().contains("= 1e308:"), "{e}");
         // The bounds themselves are accepted.
         for (key, value) in [
-            ("train.speed_kmh", "600.0"),
+            ("train.speed_kmh", "1000.0"),
             ("train.cars", "16"),
             ("solver.approach_m", "10000.0"),
         ] {

@@ -118,7 +118,10 @@ pub(crate) fn resolve_includes(
         .and_then(toml::Value::as_table_mut)
         && let Some(toml::Value::String(written)) = irr.get("file").cloned()
     {
+        // Canonical where it exists, so that the input hash does not depend
+        // on how the case's directory was spelled (relative or absolute).
         let abs = resolve_relative(base_dir, &written);
+        let abs = std::fs::canonicalize(&abs).unwrap_or(abs);
         irr.insert(
             "file".into(),
             toml::Value::String(abs.display().to_string()),

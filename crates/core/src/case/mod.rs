@@ -267,6 +267,12 @@ impl Case {
         &self.tree
     }
 
+    /// The same case under another source label.
+    pub fn with_label(mut self, label: &str) -> Case {
+        self.label = label.to_string();
+        self
+    }
+
     /// The source label used in error messages (the path as given).
     pub fn label(&self) -> &str {
         &self.label

@@ -238,6 +238,12 @@ impl Grid {
                     ),
                     other => other,
                 })?;
+                // Labelled by its canonical path: the MCAP's `case_label`
+                // must not depend on how the grid's path was spelled.
+                let base = match std::fs::canonicalize(&path) {
+                    Ok(p) => base.with_label(&p.display().to_string()),
+                    Err(_) => base,
+                };
                 (path, base)
             }
         };
@@ -255,7 +261,12 @@ impl Grid {
             len,
             hash: String::new(),
         };
-        grid.hash = hash_table(&grid.resolved_table());
+        // The hash leaves out the paths as spelled (`grid.toml` against
+        // `/abs/grid.toml`): the base case is in it by its input hash.
+        let mut hashed = grid.resolved_table();
+        hashed.remove("file");
+        hashed.remove("base_case");
+        grid.hash = hash_table(&hashed);
         Ok(grid)
     }
 

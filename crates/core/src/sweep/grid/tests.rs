@@ -410,3 +410,27 @@ fn an_axis_over_a_group_of_tyres_varies_the_whole_group() {
     );
     assert!(e.to_string().contains("did you mean `running`?"), "{e}");
 }
+
+#[test]
+fn hash_and_case_label_do_not_depend_on_how_the_grid_path_is_spelled() {
+    // `grid.toml` against `/abs/grid.toml` changed the grid hash and the
+    // MCAP's `case_label` (issue 16).
+    let d = crate::sweep::testing::Dir::new();
+    std::fs::create_dir(d.path().join("sub")).unwrap();
+    std::fs::write(
+        d.path().join("grid.toml"),
+        "base_case = \"base.toml\"\n[axes]\ntrain.speed_kmh = [20, 40]\n",
+    )
+    .unwrap();
+    let plain = Grid::from_file(d.path().join("grid.toml")).unwrap();
+    let roundabout = Grid::from_file(d.path().join("sub/../grid.toml")).unwrap();
+    assert_eq!(plain.hash(), roundabout.hash());
+    assert_eq!(
+        plain.case(0).unwrap().label(),
+        roundabout.case(0).unwrap().label()
+    );
+    assert_eq!(
+        plain.case(1).unwrap().input_hash(),
+        roundabout.case(1).unwrap().input_hash()
+    );
+}
