@@ -2,10 +2,12 @@
 //! its modes, the mode shapes along the track beams, the train, the
 //! observation points, the simulation window and the irregularity profiles.
 
+use super::memory;
 use super::record::{PointDef, observation_points};
 use super::vehicles::{BeamSection, check_fit};
 use super::window::{self, SpeedLaw, Window, WindowError};
 use crate::Error;
+use crate::case::bounds::MAX_STEP_TRAVEL_ELEMENTS;
 use crate::case::solver::Fidelity;
 use crate::case::vehicle::{TyreKind, VehicleSpec};
 use crate::case::{Case, CaseError, build};
@@ -58,6 +60,45 @@ pub struct Prepared {
 /// unconditionally stable and adds no damping — and keep their
 /// quasi-static contribution.
 pub const RESOLVED_FREQUENCY_HZ: f64 = 80.0;
+
+/// Refuses a time step in which the tyre contacts travel more than
+/// [`MAX_STEP_TRAVEL_ELEMENTS`] of a beam element at the highest speed
+/// (issue 15: at 1e6 km/h the train crossed the bridge in one step and the
+/// run reported zero deflection). Blames `solver.dt_s` when it is given,
+/// else the speed.
+fn check_step_travel(
+    v: &crate::case::Validator<'_>,
+    train: &crate::case::train::TrainSpec,
+    dt_given: bool,
+    dt: f64,
+    element_length_m: f64,
+) -> Result<(), CaseError> {
+    let (key, speed_kmh) = match &train.speed_profile {
+        Some(p) => (
+            "train.speed_profile.speed_kmh",
+            p.speed_kmh.iter().copied().fold(0.0, f64::max),
+        ),
+        None => ("train.speed_kmh", train.speed_kmh),
+    };
+    let travel_m = speed_kmh / 3.6 * dt;
+    let max_m = MAX_STEP_TRAVEL_ELEMENTS * element_length_m;
+    if travel_m <= max_m {
+        return Ok(());
+    }
+    let (key, value) = if dt_given {
+        ("solver.dt_s", dt.to_string())
+    } else {
+        (key, speed_kmh.to_string())
+    };
+    Err(v.error(
+        key,
+        value,
+        format!(
+            "at {speed_kmh} km/h the tyre contacts move {travel_m:.3} m in a step of {dt} s, more than {MAX_STEP_TRAVEL_ELEMENTS} of an element (bridge.element_length_m = {element_length_m} m): use a smaller solver.dt_s (at most {:.3e} s), a lower speed or longer elements",
+            max_m / (speed_kmh / 3.6)
+        ),
+    ))
+}
 
 /// Default time step: Δt = 1/(20 f), f the highest retained bridge mode or
 /// vehicle natural frequency but at most [`RESOLVED_FREQUENCY_HZ`], clamped
@@ -250,6 +291,15 @@ impl Prepared {
                 default_dt_s(f_bridge.max(f_vehicle))
             }
         };
+        if let Some(b) = &spec.bridge {
+            check_step_travel(
+                &v,
+                train_spec,
+                solver.dt_s.is_some(),
+                dt,
+                b.element_length_m,
+            )?;
+        }
         let law = match &train_spec.speed_profile {
             None => SpeedLaw::Constant(train_spec.speed_kmh / 3.6),
             Some(p) => {
@@ -271,6 +321,39 @@ impl Prepared {
         // and the run ends when its last tyre has left the judged spans.
         let start = modelled_x_m.0 - solver.approach_m - front;
         let exit = bridge_x_m.1 - rear;
+        // The memory budget, before the trajectory is allocated: at a
+        // constant speed the step count is known; with a speed profile the
+        // trajectory alone is bounded by max_steps here, the whole run below.
+        let size = |steps: u64, profile_samples: u64| memory::RunSize {
+            steps,
+            decimate: u64::from(spec.output.decimate),
+            channels: memory::RunSize::channels(
+                points.len(),
+                &train,
+                !matches!(solver.fidelity, Fidelity::Force),
+            ),
+            n_modes: modal.frequencies_hz.len() as u64,
+            decoupled: matches!(solver.fidelity, Fidelity::Decoupled),
+            profile_samples,
+        };
+        let budget = |s: memory::RunSize| {
+            memory::check(&s, solver.memory_budget_mb)
+                .map_err(|why| v.error("solver.memory_budget_mb", solver.memory_budget_mb, why))
+        };
+        let pre_steps = match &law {
+            SpeedLaw::Constant(speed) if *speed > 0.0 => {
+                let n = (((exit - start) / speed + solver.tail_s) / dt).ceil();
+                (n.min(solver.max_steps as f64)) as u64
+            }
+            _ => solver.max_steps,
+        };
+        match &law {
+            SpeedLaw::Constant(_) => budget(size(pre_steps, 0))?,
+            _ => budget(memory::RunSize {
+                channels: 0,
+                ..size(pre_steps, 0)
+            })?,
+        }
         let window = window::build(&law, start, exit, dt, solver.tail_s, solver.max_steps).map_err(
             |e| match e {
                 WindowError::TooManySteps { needed, max } => v.error(
@@ -305,6 +388,9 @@ impl Prepared {
             + 1.0;
         let request = spec.irregularity.request();
         let dx = irregularity::default_dx_m(&request);
+        let profile_samples =
+            ((x_hi - x_lo) / dx).max(0.0).ceil() as u64 * irregularity::TrackPath::ALL.len() as u64;
+        budget(size(window.position_m.len() as u64, profile_samples))?;
         let profiles = irregularity::generate(&request, x_lo, x_hi, dx)?;
         warnings.extend(profiles.info.notes.iter().cloned());
 

@@ -102,10 +102,11 @@ impl Grid {
     pub fn from_file(path: impl AsRef<Path>) -> Result<Grid, SweepError> {
         let path = path.as_ref();
         let label = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| CaseError::Io {
-            file: label.clone(),
-            message: e.to_string(),
-        })?;
+        let text = crate::table::input::read_input_text(path, crate::table::input::MAX_TOML_BYTES)
+            .map_err(|e| CaseError::Io {
+                file: label.clone(),
+                message: e.to_string(),
+            })?;
         // An empty parent (a bare file name) joins to the bare base case name.
         let dir = path.parent().unwrap_or(Path::new(""));
         Self::from_toml_str(&text, &label, dir)
@@ -246,6 +247,12 @@ impl Grid {
                     ),
                     other => other,
                 })?;
+                // Labelled by its canonical path: the MCAP's `case_label`
+                // must not depend on how the grid's path was spelled.
+                let base = match std::fs::canonicalize(&path) {
+                    Ok(p) => base.with_label(&p.display().to_string()),
+                    Err(_) => base,
+                };
                 (path, base)
             }
         };
@@ -264,7 +271,12 @@ impl Grid {
             hash: String::new(),
             statistics_over,
         };
-        grid.hash = hash_table(&grid.resolved_table());
+        // The hash leaves out the paths as spelled (`grid.toml` against
+        // `/abs/grid.toml`): the base case is in it by its input hash.
+        let mut hashed = grid.resolved_table();
+        hashed.remove("file");
+        hashed.remove("base_case");
+        grid.hash = hash_table(&hashed);
         Ok(grid)
     }
 
