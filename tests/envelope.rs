@@ -7,7 +7,7 @@
 //! (1 km/h) plus the engine's agreement with the series (the moving-force
 //! test: < 1e-3 on the peak; here 0.5 km/h on the speed).
 
-use monorail_vbi_core::app::envelope::envelopes;
+use monorail_vbi_core::app::envelope::{Search, envelopes};
 use monorail_vbi_core::sweep::Grid;
 use monorail_vbi_core::sweep::envelope::{Boundary, SearchRange};
 use monorail_vbi_verification::analytic::{SsBeam, moving_force_deflection};
@@ -67,7 +67,8 @@ fn the_envelope_speed_is_where_frybas_impact_coefficient_reaches_the_limit() {
     )
     .unwrap();
     let range = SearchRange::checked(20.0, 200.0, 20.0, 1.0).unwrap();
-    let v = envelopes(&grid, "train.speed_kmh", range, 1).unwrap();
+    let search = Search::checked(&grid, "train.speed_kmh", range).unwrap();
+    let v = envelopes(&grid, &search, 1).unwrap();
     let env = v[0].envelope.as_ref().unwrap();
     let first = &env.intervals[0];
     assert_eq!(first.start, Boundary::RangeEnd(20.0));

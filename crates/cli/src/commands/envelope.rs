@@ -66,12 +66,12 @@ pub fn run(args: Args) -> super::CliResult {
         p.set_extension("envelope");
         p
     });
-    envelope::check_search(&grid, &key, &range)?;
+    let search = envelope::Search::checked(&grid, &key, range)?;
     eprintln!(
         "envelope: {} variants, {key} over {lo}..{hi} (scan step {step}, tolerance {tolerance}); one irregularity realisation per run",
         grid.len()
     );
-    let variants = envelope::envelopes(&grid, &key, range, args.jobs.map_or(0, |j| j as usize))?;
+    let variants = envelope::envelopes(&grid, &search, args.jobs.map_or(0, |j| j as usize))?;
     envelope::write(&out, &grid, &variants)?;
     let mut rows = vec![{
         let mut h = vec!["variant".to_string()];

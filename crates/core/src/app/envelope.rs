@@ -9,8 +9,9 @@
 //! (stated in the output).
 
 use crate::case::{Case, CaseError, Validator};
+use crate::sweep::RowValue;
 use crate::sweep::envelope::{Boundary, Envelope, Evaluation, SearchRange, search};
-use crate::sweep::results::{number_text, toml_json, toml_text};
+use crate::sweep::results::{Cell, ResultsWriter};
 use crate::sweep::{Grid, SweepError};
 use rayon::prelude::*;
 
@@ -24,10 +25,31 @@ pub struct VariantEnvelope {
     pub envelope: Result<Envelope, String>,
 }
 
-/// Checks a search before anything runs: every grid point is a valid case
-/// (`Grid::validate`), `key` is not an axis of `grid`, and the base case
-/// with `key = range.lo` is valid (the key exists and takes a number).
-pub fn check_search(grid: &Grid, key: &str, range: &SearchRange) -> Result<(), SweepError> {
+/// A search checked against its grid ([`Search::checked`]): what
+/// [`envelopes`] runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Search {
+    /// The searched key path.
+    pub key: String,
+    /// Its range and resolution.
+    pub range: SearchRange,
+}
+
+impl Search {
+    /// Checks a search before anything runs: every grid point is a valid
+    /// case (`Grid::validate`), `key` is not an axis of `grid`, and the base
+    /// case with `key = range.lo` is valid (the key exists and takes a
+    /// number).
+    pub fn checked(grid: &Grid, key: &str, range: SearchRange) -> Result<Search, SweepError> {
+        check_search(grid, key, &range)?;
+        Ok(Search {
+            key: key.to_string(),
+            range,
+        })
+    }
+}
+
+fn check_search(grid: &Grid, key: &str, range: &SearchRange) -> Result<(), SweepError> {
     grid.validate()?;
     let v = Validator::new(grid.label());
     if let Some(a) = grid.axes().iter().find(|a| a.key == key) {
@@ -48,15 +70,10 @@ pub fn check_search(grid: &Grid, key: &str, range: &SearchRange) -> Result<(), S
     Ok(())
 }
 
-/// Searches every grid point of `grid` over `key` in `range`, on `jobs`
+/// Runs `s` (checked against `grid`) for every grid point, on `jobs`
 /// threads (0: all cores); variants in grid order, whatever `jobs`.
-pub fn envelopes(
-    grid: &Grid,
-    key: &str,
-    range: SearchRange,
-    jobs: usize,
-) -> Result<Vec<VariantEnvelope>, SweepError> {
-    check_search(grid, key, &range)?;
+pub fn envelopes(grid: &Grid, s: &Search, jobs: usize) -> Result<Vec<VariantEnvelope>, SweepError> {
+    let (key, range) = (s.key.as_str(), s.range);
     let (_, pool) = crate::sweep::build_pool(jobs)?;
     let out = pool.install(|| {
         (0..grid.len())
@@ -104,89 +121,55 @@ pub const ENVELOPE_COLUMNS: [&str; 10] = [
     "error",
 ];
 
-/// The rows of one variant as (CSV text, JSON) cells: one per passing
-/// interval, or one with empty bounds and status `none-passes` (or
-/// `failed` with the error).
-pub fn rows(grid: &Grid, v: &VariantEnvelope) -> Vec<Vec<(String, serde_json::Value)>> {
-    use serde_json::Value;
-    let axes: Vec<(String, Value)> = grid
-        .point(v.index)
-        .into_iter()
-        .map(|x| (toml_text(x), toml_json(x)))
-        .collect();
-    let num = |x: f64| {
-        (
-            number_text(x),
-            serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number),
-        )
-    };
-    let text = |s: &str| (s.to_string(), Value::from(s));
-    let empty = || (String::new(), Value::Null);
-    let prefix = |row: &mut Vec<(String, Value)>| {
-        row.push((v.index.to_string(), Value::from(v.index)));
-        row.extend(axes.iter().cloned());
-    };
+/// The rows of one variant: one per passing interval, or one with empty
+/// bounds and status `none-passes` (or `failed` with the error).
+fn rows(grid: &Grid, v: &VariantEnvelope) -> Vec<Vec<Cell>> {
+    let num = |x: f64| Cell::value(&RowValue::Number(x));
+    let missing = || Cell::value(&RowValue::Missing);
+    // The cells of a boundary: value, governing index, failing value, margin.
     let bound = |b: &Boundary| match b {
-        Boundary::RangeEnd(x) => (num(*x), text("range-end"), empty(), empty()),
+        Boundary::RangeEnd(x) => [num(*x), Cell::text("range-end"), missing(), missing()],
         Boundary::Limit {
             value,
             failing_value,
             governing,
             margin,
-        } => (
+        } => [
             num(*value),
-            text(governing),
+            Cell::text(governing),
             num(*failing_value),
             num(*margin),
-        ),
+        ],
+    };
+    // One row: variant, axes, then ENVELOPE_COLUMNS.
+    let row = |interval: Option<usize>,
+               bounds: Option<[Cell; 6]>,
+               runs: Option<usize>,
+               status: &str,
+               error: Option<&str>| {
+        let mut r = vec![Cell::value(&RowValue::Integer(v.index as i64))];
+        r.extend(grid.point(v.index).into_iter().map(Cell::axis));
+        r.push(interval.map_or_else(missing, |i| Cell::value(&RowValue::Integer(i as i64))));
+        r.extend(bounds.unwrap_or_else(|| std::array::from_fn(|_| missing())));
+        r.push(runs.map_or_else(missing, |n| Cell::value(&RowValue::Integer(n as i64))));
+        r.push(Cell::text(status));
+        r.push(Cell::optional_text(error));
+        r
     };
     match &v.envelope {
-        Err(e) => {
-            let mut row = Vec::new();
-            prefix(&mut row);
-            row.extend([
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-            ]);
-            row.extend([text("failed"), text(e)]);
-            vec![row]
-        }
+        Err(e) => vec![row(None, None, None, "failed", Some(e))],
         Ok(env) if env.intervals.is_empty() => {
-            let mut row = Vec::new();
-            prefix(&mut row);
-            row.extend([
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-                empty(),
-            ]);
-            row.push((env.runs().to_string(), Value::from(env.runs())));
-            row.extend([text("none-passes"), empty()]);
-            vec![row]
+            vec![row(None, None, Some(env.runs()), "none-passes", None)]
         }
         Ok(env) => env
             .intervals
             .iter()
             .enumerate()
             .map(|(i, iv)| {
-                let mut row = Vec::new();
-                prefix(&mut row);
-                row.push((i.to_string(), Value::from(i)));
-                let (from, from_gov, _, _) = bound(&iv.start);
-                let (to, to_gov, to_fail, to_margin) = bound(&iv.end);
-                row.extend([from, from_gov, to, to_gov, to_fail, to_margin]);
-                row.push((env.runs().to_string(), Value::from(env.runs())));
-                row.extend([text("ok"), empty()]);
-                row
+                let [from, from_gov, _, _] = bound(&iv.start);
+                let [to, to_gov, to_fail, to_margin] = bound(&iv.end);
+                let bounds = [from, from_gov, to, to_gov, to_fail, to_margin];
+                row(Some(i), Some(bounds), Some(env.runs()), "ok", None)
             })
             .collect(),
     }
@@ -199,16 +182,11 @@ pub fn write(
     grid: &Grid,
     variants: &[VariantEnvelope],
 ) -> Result<(), SweepError> {
-    use crate::sweep::results::{Cell, ResultsWriter};
     std::fs::create_dir_all(dir).map_err(|e| SweepError::io(dir, e))?;
     let mut w = ResultsWriter::create_named(dir, (ENVELOPE_CSV, ENVELOPE_JSONL), header(grid))?;
     for v in variants {
-        for row in rows(grid, v) {
-            let cells: Vec<Cell> = row
-                .into_iter()
-                .map(|(text, json)| Cell { text, json })
-                .collect();
-            w.row(&cells)?;
+        for r in rows(grid, v) {
+            w.row(&r)?;
         }
     }
     w.commit()

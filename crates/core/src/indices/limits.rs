@@ -85,6 +85,14 @@ impl IndexKind {
         self as usize
     }
 
+    /// The kind's name as `summary.json` writes it (`bridge_vertical_deflection`).
+    pub fn name(self) -> String {
+        serde_json::to_value(self)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default()
+    }
+
     /// Unit of the index value (`-` for dimensionless).
     pub fn unit(self) -> &'static str {
         use IndexKind::*;

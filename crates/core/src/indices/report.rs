@@ -68,10 +68,7 @@ pub fn render_table(rows: &[IndexValue]) -> String {
     ];
     let mut cells: Vec<[String; 10]> = vec![header.map(str::to_string)];
     for r in rows {
-        let kind = serde_json::to_value(r.kind)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default();
+        let kind = r.kind.name();
         let status = match r.pass {
             Some(true) => "pass",
             Some(false) => "FAIL",

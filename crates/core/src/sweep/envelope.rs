@@ -52,11 +52,7 @@ impl Evaluation {
                 } else {
                     m.min(-f64::EPSILON)
                 };
-                let kind = serde_json::to_value(v.kind)
-                    .ok()
-                    .and_then(|k| k.as_str().map(str::to_string))
-                    .unwrap_or_default();
-                Some((format!("{kind} at {}", v.name), m))
+                Some((format!("{} at {}", v.kind.name(), v.name), m))
             })
             .collect();
         Evaluation { margins }
