@@ -152,13 +152,7 @@ fn check(b: &BridgeInput) -> Result<(), FeError> {
     }
     for d in &b.diaphragms {
         if let DiaphragmKind::Segment { thickness_m, .. } = d.kind {
-            let shortest = b
-                .spans_m
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| d.spans.as_ref().is_none_or(|s| s.contains(i)))
-                .map(|(_, l)| *l)
-                .fold(f64::INFINITY, f64::min);
+            let shortest = crate::fe::input::shortest_span_m(&b.spans_m, d.spans.as_deref());
             if !(thickness_m > 0.0 && thickness_m < shortest) {
                 return bad(format!(
                     "a diaphragm segment {thickness_m} m thick in a span of {shortest} m"

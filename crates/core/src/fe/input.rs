@@ -284,3 +284,15 @@ impl BridgeInput {
             .collect()
     }
 }
+
+/// The shortest of `spans_m` among the spans `spans` (0-based; `None`:
+/// every span), m: what a diaphragm segment of those spans must be thinner
+/// than. Infinite when no span is selected.
+pub fn shortest_span_m(spans_m: &[f64], spans: Option<&[usize]>) -> f64 {
+    spans_m
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| spans.is_none_or(|s| s.contains(i)))
+        .map(|(_, l)| *l)
+        .fold(f64::INFINITY, f64::min)
+}

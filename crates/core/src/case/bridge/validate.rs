@@ -192,13 +192,7 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
             }
             (None, Some(sec), Some(t)) => {
                 sections::check_ref(spec, v, &format!("{p}.section"), sec)?;
-                let shortest = b
-                    .spans_m
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, _)| d.spans.as_ref().is_none_or(|s| s.contains(i)))
-                    .map(|(_, l)| *l)
-                    .fold(f64::INFINITY, f64::min);
+                let shortest = crate::fe::input::shortest_span_m(&b.spans_m, d.spans.as_deref());
                 v.check(
                     t > 0.0 && t < shortest,
                     &format!("{p}.thickness_m"),
