@@ -1,12 +1,13 @@
 //! `monorail-vbi envelope GRID.toml --search KEY=LO..HI [--step S]
-//! [--tolerance T] [--out DIR] [--jobs N]`: for every variant (grid point)
-//! the intervals of KEY in which every judged index holds its limit, and
-//! the index that governs each boundary (`docs/sweeps.md`, *Design
-//! envelopes*).
+//! [--tolerance T] [--quantile P] [--confidence C] [--out DIR] [--resume]
+//! [--jobs N]`: for every variant of the grid the intervals of KEY in which
+//! every judged index holds its limit (over the Monte Carlo samples of a
+//! grid with sample axes, by a quantile criterion), and the index that
+//! governs each boundary (`docs/sweeps.md`, *Design envelopes*).
 
 use super::UsageError;
-use monorail_vbi_core::app::envelope::{self, ENVELOPE_CSV};
-use monorail_vbi_core::sweep::envelope::SearchRange;
+use monorail_vbi_core::app::envelope::{self, ENVELOPE_CSV, ENVELOPE_JOURNAL, EvaluationJournal};
+use monorail_vbi_core::sweep::envelope::{Criterion, SearchRange};
 use monorail_vbi_core::sweep::{Grid, results::toml_text};
 use monorail_vbi_core::table::text::text_table;
 use std::path::PathBuf;
@@ -27,10 +28,25 @@ pub struct Args {
     /// Width of the final bracket of each boundary (default: a tenth of the step).
     #[arg(long)]
     pub tolerance: Option<f64>,
-    /// Output directory for envelope.csv and envelope.jsonl (default:
-    /// beside the grid, `<grid>.envelope/`).
+    /// With Monte Carlo samples (an `irregularity.seed` axis or
+    /// `statistics_over`): each index must hold at this quantile of its
+    /// utilisation over the samples (default 0.95).
+    #[arg(long)]
+    pub quantile: Option<f64>,
+    /// With Monte Carlo samples: judge an upper bound of the quantile that
+    /// holds with this confidence (an order statistic; needs enough
+    /// samples, e.g. 59 for the 95 % value at 0.95) instead of the sample
+    /// quantile.
+    #[arg(long)]
+    pub confidence: Option<f64>,
+    /// Output directory for envelope.csv, envelope.jsonl and the run
+    /// journal (default: beside the grid, `<grid>.envelope/`).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Continue a killed search in --out: runs in its journal are not made
+    /// again (the result is identical to an uninterrupted search).
+    #[arg(long)]
+    pub resume: bool,
     /// Worker threads, 1 to 256 (default: all cores); one variant per thread.
     #[arg(long, short = 'j', value_parser = clap::value_parser!(u32).range(1..=monorail_vbi_core::sweep::MAX_JOBS as i64))]
     pub jobs: Option<u32>,
@@ -66,22 +82,49 @@ pub fn run(args: Args) -> super::CliResult {
         p.set_extension("envelope");
         p
     });
-    let search = envelope::Search::checked(&grid, &key, range)?;
+    let search = envelope::Search::checked(&grid, &key, range, args.quantile, args.confidence)?;
+    let samples = search.variants.first().map_or(0, |v| v.points.len());
+    let per_run = match search.criterion {
+        Criterion::Single => "one run per evaluation".to_string(),
+        c => format!(
+            "{samples} samples per evaluation, criterion {c} (confidence {:.0} %)",
+            100.0 * c.confidence(samples).unwrap_or(0.0)
+        ),
+    };
     eprintln!(
-        "envelope: {} variants, {key} over {lo}..{hi} (scan step {step}, tolerance {tolerance}); one irregularity realisation per run",
-        grid.len()
+        "envelope: {} variants, {key} over {lo}..{hi} (scan step {step}, tolerance {tolerance}); {per_run}",
+        search.variants.len()
     );
-    let variants = envelope::envelopes(&grid, &search, args.jobs.map_or(0, |j| j as usize))?;
-    envelope::write(&out, &grid, &variants)?;
+    let journal = EvaluationJournal::open(&out, &search.journal_header(&grid), args.resume)?;
+    if journal.recovered() > 0 {
+        eprintln!(
+            "envelope: resuming, {} runs read from {ENVELOPE_JOURNAL}",
+            journal.recovered()
+        );
+    }
+    let variants = envelope::envelopes(
+        &grid,
+        &search,
+        args.jobs.map_or(0, |j| j as usize),
+        Some(&journal),
+    )?;
+    envelope::write(&out, &grid, &search, &variants)?;
     let mut rows = vec![{
         let mut h = vec!["variant".to_string()];
-        h.extend(grid.axes().iter().map(|a| a.key.clone()));
+        h.extend(envelope::variant_axes(&grid));
         h.extend(["passing intervals".to_string(), "runs".to_string()]);
         h
     }];
+    let over = grid.statistics_over();
     for v in &variants {
-        let mut r = vec![v.index.to_string()];
-        r.extend(grid.point(v.index).into_iter().map(toml_text));
+        let mut r = vec![v.variant.index.to_string()];
+        r.extend(
+            grid.axes()
+                .iter()
+                .zip(grid.point(v.variant.points[0]))
+                .filter(|(a, _)| !over.contains(&a.key))
+                .map(|(_, x)| toml_text(x)),
+        );
         match &v.envelope {
             Err(e) => r.extend([format!("failed: {e}"), String::new()]),
             Ok(env) => {
@@ -95,7 +138,7 @@ pub fn run(args: Args) -> super::CliResult {
                 } else {
                     iv.join("; ")
                 });
-                r.push(env.runs().to_string());
+                r.push((env.runs() * v.variant.points.len()).to_string());
             }
         }
         rows.push(r);

@@ -89,6 +89,7 @@ pub use error::{InvalidPoint, SweepError};
 pub use execute::run;
 #[cfg(any(test, feature = "fake-runner"))]
 pub use fake::FakeRunner;
+pub(crate) use files::try_lock;
 pub use grid::{Axis, Grid, GridTable, GridTree, MAX_CASES};
 pub use options::{McapMode, SweepOptions, default_out_dir};
 pub use report::{CaseCounts, CaseDone, PlanSummary, SweepObserver, SweepReport, SweepState};

@@ -14,6 +14,10 @@
 //! the same verdict is not seen: the scan step is the resolution, stated in
 //! the result.
 
+mod criterion;
+
+pub use criterion::{Criterion, CriterionError, binomial_cdf, bound_rank, interpolated_confidence};
+
 use crate::indices::limits::IndexValue;
 use std::fmt;
 
