@@ -25,6 +25,7 @@ from typing import Any, Dict, Union
 
 from . import _monorail_vbi as _native
 from ._monorail_vbi import Case, CaseError, Grid, __version__
+from ._envelope import envelope
 from ._sweep import as_grid, statistics, sweep
 from .indices import ComfortColumn, ComfortCsv, Iso2631Result, SperlingIndex, comfort_csv, iso2631, sperling
 from .result import POINT_QUANTITIES, Car, Point, Result
@@ -37,6 +38,7 @@ __all__ = [
     "as_grid",
     "sweep",
     "statistics",
+    "envelope",
     "modes",
     "run",
     "Result",

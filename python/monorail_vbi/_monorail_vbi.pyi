@@ -19,6 +19,7 @@ __all__ = [
     "Grid",
     "sweep_rows",
     "sweep_statistics",
+    "sweep_envelope",
     "modes",
     "run",
     "write_run_log",
@@ -241,6 +242,23 @@ class Grid:
         """The grid text (for a dict, the text made from it)."""
         ...
     def __reduce__(self) -> Tuple[Any, Tuple[str, str, Path, Case]]: ...
+
+def sweep_envelope(
+    grid: Grid,
+    key: str,
+    lo: float,
+    hi: float,
+    step: Optional[float] = None,
+    tolerance: Optional[float] = None,
+    quantile: Optional[float] = None,
+    confidence: Optional[float] = None,
+    jobs: int = 0,
+    out: Optional[_Path] = None,
+    resume: bool = False,
+) -> str:
+    """The design-envelope search of every variant of ``grid`` as JSON
+    ``{"columns", "rows"}`` (see ``monorail_vbi.envelope``)."""
+    ...
 
 def sweep_statistics(grid: Grid, columns: list[str], rows_json: list[str]) -> str:
     """Monte Carlo statistics of results rows (JSON objects) grouped over the

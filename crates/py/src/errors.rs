@@ -69,6 +69,10 @@ impl From<CoreError> for PyErr {
             ),
             core::Error::Index(i) => PyValueError::new_err(i.to_string()),
             core::Error::Output(o) => PyOSError::new_err(o.to_string()),
+            // An output directory in use or unwritable (`envelope(out=…)`).
+            core::Error::Sweep(e @ (SweepError::OutDir { .. } | SweepError::Io { .. })) => {
+                PyOSError::new_err(e.to_string())
+            }
             other => PyRuntimeError::new_err(other.to_string()),
         }
     }

@@ -7,6 +7,7 @@
 
 mod case;
 mod conv;
+mod envelope;
 mod errors;
 mod grid;
 mod sweep;
@@ -189,6 +190,7 @@ fn _monorail_vbi(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<grid::PyGrid>()?;
     m.add_function(wrap_pyfunction!(sweep::sweep_rows, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_statistics, m)?)?;
+    m.add_function(wrap_pyfunction!(envelope::sweep_envelope, m)?)?;
     m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(write_run_log, m)?)?;

@@ -73,10 +73,9 @@ fn parse_search(s: &str) -> Result<(String, f64, f64), UsageError> {
 pub fn run(args: Args) -> super::CliResult {
     let grid = Grid::from_file(&args.grid)?;
     let (key, lo, hi) = parse_search(&args.search)?;
-    let step = args.step.unwrap_or((hi - lo) / 10.0);
-    let tolerance = args.tolerance.unwrap_or(step / 10.0);
-    let range = SearchRange::checked(lo, hi, step, tolerance)
+    let range = SearchRange::with_defaults(lo, hi, args.step, args.tolerance)
         .map_err(|e| UsageError(format!("--search {}: {e}", args.search)))?;
+    let (step, tolerance) = (range.step, range.tolerance);
     let out = args.out.clone().unwrap_or_else(|| {
         let mut p = args.grid.clone();
         p.set_extension("envelope");

@@ -369,6 +369,21 @@ fn rows(grid: &Grid, s: &Search, v: &VariantEnvelope) -> Vec<Vec<Cell>> {
     }
 }
 
+/// The rows of `envelope.jsonl` as JSON values (one per [`header`]
+/// column), every variant's rows in grid order — what the Python
+/// `envelope()` returns.
+pub fn json_rows(
+    grid: &Grid,
+    s: &Search,
+    variants: &[VariantEnvelope],
+) -> Vec<Vec<serde_json::Value>> {
+    variants
+        .iter()
+        .flat_map(|v| rows(grid, s, v))
+        .map(|r| r.into_iter().map(|c| c.json).collect())
+        .collect()
+}
+
 /// `envelope.csv` and `envelope.jsonl` in `dir` (created if needed),
 /// written atomically: every variant's rows in grid order.
 pub fn write(

@@ -129,6 +129,19 @@ impl SearchRange {
         Ok(r)
     }
 
+    /// [`SearchRange::checked`] with the defaults of the CLI and Python:
+    /// a scan step of a tenth of the range and a tolerance of a tenth of
+    /// the step.
+    pub fn with_defaults(
+        lo: f64,
+        hi: f64,
+        step: Option<f64>,
+        tolerance: Option<f64>,
+    ) -> Result<SearchRange, SearchError> {
+        let step = step.unwrap_or((hi - lo) / 10.0);
+        SearchRange::checked(lo, hi, step, tolerance.unwrap_or(step / 10.0))
+    }
+
     /// The scan points: lo, lo + step, …, and hi.
     pub fn scan_points(&self) -> Vec<f64> {
         let n = ((self.hi - self.lo) / self.step - 1e-9).ceil().max(1.0) as usize;
