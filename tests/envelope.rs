@@ -183,3 +183,21 @@ fn the_envelope_speed_is_where_frybas_impact_coefficient_reaches_the_limit() {
         env.runs()
     );
 }
+
+/// The shipped envelope examples (`cases/envelopes/`): each grid validates
+/// and the search its header documents is accepted before anything runs,
+/// with the variants and samples the header states.
+#[test]
+fn the_shipped_envelope_example_is_a_valid_search() {
+    let path = case_path("envelopes/chongqing-pier-load.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.contains("--search train.speed_kmh=40..160 --step 20 --tolerance 2"));
+    let grid = Grid::from_file(&path).unwrap();
+    let range = SearchRange::checked(40.0, 160.0, 20.0, 2.0).unwrap();
+    let s = Search::checked(&grid, "train.speed_kmh", range, None, None).unwrap();
+    assert_eq!(s.variants.len(), 6, "2 pier heights x 3 loads");
+    assert!(s.variants.iter().all(|v| v.points.len() == 5));
+    assert_eq!(s.criterion, Criterion::Quantile { p: 0.95 });
+    // The header's confidence statement: P(Bin(5, 0.95) <= 3) = 2.3 %.
+    assert!((s.criterion.confidence(5).unwrap() - 0.0226).abs() < 1e-4);
+}
