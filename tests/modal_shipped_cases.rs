@@ -309,8 +309,12 @@ fn wuhu_modes_beside_seed_003_table_3() {
     });
     assert_rel("torsional [Hz]", torsion, 7.338, 0.10);
     // Transverse bending of the braced deck (bracing stores most strain).
+    // It mixes lateral and vertical anti-phase motion about equally (52/46 %
+    // of the kinetic energy with seed 003's literal 1e8 N/m bearings, 42/56 %
+    // with the shipped 1.5e9 N/m): identified by a lateral share of at least
+    // 40 %, not by the larger of the two.
     let deck_lateral = first(&b, |m| {
-        m.class.kind == ModeKind::CrossBeam && m.class.direction == Direction::Lateral
+        m.class.kind == ModeKind::CrossBeam && m.class.kinetic_energy_fraction[1] >= 0.4
     });
     assert_rel(
         "transverse, track beams only [Hz]",

@@ -4,7 +4,9 @@
 //! to the rough one, and on the Wuhu case the roughness raises the impact
 //! coefficient and the deck accelerations as seed 003 Fig. 7 and §3.4 say
 //! (docs/validation.md, "Smooth against rough track", which has the Monte
-//! Carlo over five seeds this test samples with two cars and three seeds).
+//! Carlo over five seeds this test samples with two cars and three seeds,
+//! and "Wuhu vertical deck acceleration and the bearings", whose ten-seed
+//! Monte Carlo at 40 and 60 km/h is tested here).
 
 use monorail_vbi_core::app::job::{RunOutput, run_case};
 use monorail_vbi_core::case::Case;
@@ -112,9 +114,10 @@ fn chongqing_on_a_smooth_track_keeps_every_tyre_pressed() {
 
 #[test]
 fn wuhu_on_a_smooth_track_keeps_every_tyre_pressed() {
-    // Wuhu's elastic bearings (2e8 N/m per beam end) step by 1.4 mm at each
-    // joint under the train: on a smooth track the body's vertical peak is
-    // 0.72 of the rough one (measured 0.283 against 0.391 m/s², 2 cars).
+    // Wuhu's elastic bearings (3e9 N/m per beam end) step by 0.11 mm at
+    // each judged joint under the train: on a smooth track the body's
+    // vertical peak is 0.68 of the rough one (measured 0.229 against 0.336
+    // m/s², 2 cars; 0.72 with seed 003's literal 1e8 N/m per bearing).
     smooth_against_rough("wuhu-composite-28.71m.toml", 0.75);
 }
 
@@ -153,21 +156,7 @@ fn every_shipped_case_is_covered() {
 /// within 6 % of the case's 320 modes) and `sets`: (smooth deck, mean of
 /// the rough decks, smallest rough deck).
 fn wuhu_monte_carlo(sets: &[(&str, &str)]) -> (Deck, Deck, Deck) {
-    let rel = "wuhu-composite-28.71m.toml";
-    let mut base = vec![("train.cars", "2"), ("modal.n_modes", "120")];
-    base.extend_from_slice(sets);
-    let mut smooth_sets = base.clone();
-    smooth_sets.push(SMOOTH);
-    let smooth = deck(&run(rel, &smooth_sets).summary);
-    let seeds = ["1", "2", "3"];
-    let rough: Vec<Deck> = seeds
-        .iter()
-        .map(|s| {
-            let mut r = base.clone();
-            r.push(("irregularity.seed", s));
-            deck(&run(rel, &r).summary)
-        })
-        .collect();
+    let (smooth, rough) = wuhu_decks(sets, 3);
     let n = rough.len() as f64;
     let mean = (
         rough.iter().map(|d| d.0).sum::<f64>() / n,
@@ -182,15 +171,49 @@ fn wuhu_monte_carlo(sets: &[(&str, &str)]) -> (Deck, Deck, Deck) {
     (smooth, mean, min)
 }
 
+/// The Wuhu case with two cars, 120 modes and `sets`, smooth and under
+/// Lee–Kim seeds 1..=`seeds`: (smooth summary, rough summaries).
+fn wuhu_runs(sets: &[(&str, &str)], seeds: u64) -> (Summary, Vec<Summary>) {
+    let rel = "wuhu-composite-28.71m.toml";
+    let mut base = vec![("train.cars", "2"), ("modal.n_modes", "120")];
+    base.extend_from_slice(sets);
+    let mut smooth_sets = base.clone();
+    smooth_sets.push(SMOOTH);
+    let smooth = run(rel, &smooth_sets).summary;
+    let rough = (1..=seeds)
+        .map(|s| {
+            let seed = s.to_string();
+            let mut r = base.clone();
+            r.push(("irregularity.seed", &seed));
+            run(rel, &r).summary
+        })
+        .collect();
+    (smooth, rough)
+}
+
+/// [`wuhu_runs`] reduced to the deck peaks of beam 0.
+fn wuhu_decks(sets: &[(&str, &str)], seeds: u64) -> (Deck, Vec<Deck>) {
+    let (smooth, rough) = wuhu_runs(sets, seeds);
+    (deck(&smooth), rough.iter().map(deck).collect())
+}
+
+/// The filtered vertical deck acceleration at the judged mid-span of beam
+/// 0, m/s² (where seed 003 Fig. 7 reads it).
+fn midspan_vertical(s: &Summary) -> f64 {
+    s.points
+        .iter()
+        .find(|p| p.beam == 0 && p.point.ends_with("-mid"))
+        .and_then(|p| p.acc_vertical_filtered_max_abs_mps2)
+        .expect("a filtered mid-span point on beam 0")
+}
+
 #[test]
 fn lee_kim_roughness_raises_the_wuhu_impact_coefficient_and_lateral_deck_acceleration() {
     // Seed 003 §3.2–3.4: the bridge responses and the impact coefficient are
     // "considerably greater" with irregularity. Every seed: the dynamic
     // increment μ − 1 at least 1.4 times the smooth one, the lateral deck
-    // acceleration at least 3 times. The vertical deck acceleration is
-    // dominated by the bearing-compression step at the joints with seed
-    // 003's 1e8 N/m bearings (two per beam end): roughness raises it, but
-    // by 5–10 % only (docs/validation.md); the next test shows the step.
+    // acceleration at least 3 times, the vertical one on average (the
+    // ten-seed test below bounds it tighter).
     let (smooth, mean, min) = wuhu_monte_carlo(&[]);
     assert!(
         min.2 - 1.0 > 1.4 * (smooth.2 - 1.0),
@@ -231,4 +254,91 @@ fn without_the_bearing_step_lee_kim_roughness_dominates_the_wuhu_deck() {
         smooth.2,
         min.2
     );
+}
+
+#[test]
+fn lee_kim_roughness_raises_the_wuhu_vertical_deck_acceleration_at_40_and_60_kmh() {
+    // Seed 003 Fig. 7d and §3.2: the vertical deck acceleration with track
+    // irregularity is "considerably greater" than without, which shows
+    // "little variation" with speed. Lee–Kim seeds 1–10 at 40 and 60 km/h:
+    // the judged value (the largest over the span's points) averages at
+    // least 1.5 times the smooth-track one and every seed exceeds it by
+    // 20 %; at mid-span, where the paper reads it, the mean is at least
+    // twice the smooth value. With seed 003's literal 1e8 N/m per bearing
+    // the load transfer at the joints sets the deck instead and the ratio
+    // is 1.0–1.05 (docs/validation.md, "Wuhu vertical deck acceleration
+    // and the bearings"; this test fails with
+    // bridge.bearings.vertical_n_per_m = 2e8).
+    for speed in ["40.0", "60.0"] {
+        let (smooth, rough) = wuhu_runs(&[("train.speed_kmh", speed)], 10);
+        let judged = |s: &Summary| deck(s).0;
+        let n = rough.len() as f64;
+        let mean = rough.iter().map(judged).sum::<f64>() / n;
+        let min = rough.iter().map(judged).fold(f64::INFINITY, f64::min);
+        let mean_mid = rough.iter().map(midspan_vertical).sum::<f64>() / n;
+        let (s, s_mid) = (judged(&smooth), midspan_vertical(&smooth));
+        assert!(
+            mean > 1.5 * s && min > 1.2 * s,
+            "{speed} km/h: smooth {s:.3}, rough mean {mean:.3}, min {min:.3} m/s²"
+        );
+        assert!(
+            mean_mid > 2.0 * s_mid,
+            "{speed} km/h, mid-span: smooth {s_mid:.3}, rough mean {mean_mid:.3} m/s²"
+        );
+    }
+}
+
+#[test]
+fn chongqing_guide_tyres_pull_only_where_aar_6_excites_the_side_faces() {
+    // Issue 11 item 7 (docs/validation.md, "Response levels against seed
+    // 001"): the shipped AAR 6 mapping puts the alignment on the guide and
+    // stabilizing faces, and at 60 km/h the guide tyres (5 kN preload,
+    // 185.5 kN·s/m) go tensile. Seed 001's reading R* (AAR on the running
+    // surfaces only, with its cross-level; air springs 150 kN/m
+    // horizontally) keeps every tyre above 2 kN at 60 and 80 km/h and puts
+    // the car body's vertical response above the lateral one, as seed 001
+    // reports (acceleration and Sperling index).
+    let rel = "chongqing-pc-22m.toml";
+    let shipped = run(rel, &[("train.cars", "2")]);
+    assert!(
+        shipped
+            .summary
+            .cars
+            .iter()
+            .any(|c| c.lift_off == Some(true)),
+        "the shipped mapping pulls guide tyres at 60 km/h"
+    );
+    for speed in ["60.0", "80.0"] {
+        let out = run(
+            rel,
+            &[
+                ("train.cars", "2"),
+                ("train.speed_kmh", speed),
+                (
+                    "irregularity.paths",
+                    "[\"running_left\", \"running_right\"]",
+                ),
+                (
+                    "vehicle.connections.air_spring.stiffness_n_per_m.x",
+                    "150000.0",
+                ),
+                (
+                    "vehicle.connections.air_spring.stiffness_n_per_m.y",
+                    "150000.0",
+                ),
+            ],
+        );
+        for c in &out.summary.cars {
+            assert_eq!(c.lift_off, Some(false), "{speed} km/h: {}", c.car);
+            let f = c.tyre_force_min_n.unwrap();
+            assert!(f > 2000.0, "{speed} km/h, {}: lowest tyre {f:.0} N", c.car);
+            let (av, al) = (
+                c.body_acc_vertical_max_abs_mps2.unwrap(),
+                c.body_acc_lateral_max_abs_mps2.unwrap(),
+            );
+            let (wv, wl) = (c.sperling_vertical.unwrap(), c.sperling_lateral.unwrap());
+            assert!(av > 3.0 * al, "{speed} km/h, {}: a_v {av}, a_l {al}", c.car);
+            assert!(wv > wl, "{speed} km/h, {}: W_v {wv}, W_l {wl}", c.car);
+        }
+    }
 }
