@@ -21,13 +21,17 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("suggest", &[]),
     ("io", &["table"]),
     // Physics: plain, resolved inputs; no input format, no outputs.
-    ("fe", &[]),
+    ("alignment", &[]),
+    ("fe", &["alignment"]),
     ("indices", &["table"]),
     ("irregularity", &["table", "suggest"]),
-    ("modal", &["fe"]),
-    ("vehicle", &["irregularity"]),
-    ("coupling", &["irregularity"]),
-    ("integrate", &["coupling", "irregularity", "vehicle"]),
+    ("modal", &["alignment", "fe"]),
+    ("vehicle", &["alignment", "irregularity"]),
+    ("coupling", &["alignment", "irregularity"]),
+    (
+        "integrate",
+        &["alignment", "coupling", "irregularity", "vehicle"],
+    ),
     // The input format: reads, validates, builds the physics inputs.
     ("case", PHYSICS_AND_LEAVES),
     // One case: prepare, run, summarize.
@@ -37,6 +41,7 @@ const LAYERS: &[(&str, &[&str])] = &[
             "table",
             "suggest",
             "io",
+            "alignment",
             "fe",
             "indices",
             "irregularity",
@@ -54,6 +59,7 @@ const LAYERS: &[(&str, &[&str])] = &[
             "table",
             "suggest",
             "io",
+            "alignment",
             "fe",
             "indices",
             "irregularity",
@@ -73,6 +79,7 @@ const LAYERS: &[(&str, &[&str])] = &[
 
 const PHYSICS_AND_LEAVES: &[&str] = &[
     "table",
+    "alignment",
     "suggest",
     "fe",
     "indices",
@@ -85,6 +92,7 @@ const PHYSICS_AND_LEAVES: &[&str] = &[
 
 const BELOW_APP: &[&str] = &[
     "table",
+    "alignment",
     "suggest",
     "io",
     "fe",

@@ -3,7 +3,7 @@
 //! The engine behind `monorail-vbi`: a straddle-type monorail train crossing
 //! elevated track beams (vehicle–bridge interaction).
 //!
-//! The module tree follows the model. The physics modules ([`fe`],
+//! The module tree follows the model. The physics modules ([`alignment`], [`fe`],
 //! [`modal`], [`vehicle`], [`irregularity`], [`coupling`], [`integrate`],
 //! [`indices`]) take plain, resolved inputs and know nothing of the input
 //! format; [`case`] reads the format, validates it once and builds their
@@ -17,6 +17,7 @@
 //! Everything is SI inside (m, kg, s, N, rad, Pa); input keys carry their unit
 //! in their name.
 
+pub mod alignment;
 pub mod app;
 pub mod case;
 pub mod coupling;
