@@ -443,6 +443,23 @@ impl Alignment {
         Ok(out)
     }
 
+    /// This line's own track coordinate at the point abreast of the base
+    /// line's coordinate `base_s_m` (on the same normal): s′ = s − d(θ(s) −
+    /// θ(0)). The identity on the base line and before the start.
+    pub fn station_from_base_m(&self, base_s_m: f64) -> f64 {
+        let d = self.offset_m;
+        if self.pieces.is_empty() || base_s_m <= 0.0 || d == 0.0 {
+            return base_s_m;
+        }
+        if base_s_m >= self.end_s {
+            return self.end_s_own + (base_s_m - self.end_s);
+        }
+        let i = self.pieces.partition_point(|p| p.s0 <= base_s_m) - 1;
+        let p = &self.pieces[i];
+        let u = (base_s_m - p.s0).clamp(0.0, p.len);
+        self.piece_s_own[i] + u - d * (p.theta(u) - p.theta0)
+    }
+
     /// Base-line place of this line's coordinate `s_m`.
     fn place(&self, s_m: f64) -> Place<'_> {
         if self.pieces.is_empty() || s_m <= 0.0 {

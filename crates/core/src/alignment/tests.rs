@@ -183,6 +183,18 @@ fn offset_curve_has_radius_r_minus_d() {
         let v = dist(inner.frame(s + h).origin_m, inner.frame(s - h).origin_m) / (2.0 * h);
         assert!((v - 1.0).abs() < 1e-8, "{s}: {v}");
     }
+    // The station abreast of a base station lies on the base normal.
+    for sb in [-4.0, 12.0, 44.0, 95.0, 140.0, 170.0] {
+        let so = inner.station_from_base_m(sb);
+        let (fb, fo) = (base.frame(sb), inner.frame(so));
+        let n = [-fb.tangent[1], fb.tangent[0], 0.0];
+        for k in 0..3 {
+            assert!(
+                (fo.origin_m[k] - fb.origin_m[k] - d * n[k]).abs() < 1e-9,
+                "{sb}"
+            );
+        }
+    }
     // An offset of an offset is the offset by the sum.
     let twice = inner.offset(1.0);
     let once = base.offset(d + 1.0);

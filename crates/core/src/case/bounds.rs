@@ -56,6 +56,16 @@ pub const MAX_TRACK_COORDINATE_M: f64 = crate::irregularity::measured::MAX_ABS_X
 /// (a 1e6 km/h train crossed the bridge in one step).
 pub const MAX_STEP_TRAVEL_ELEMENTS: f64 = 0.5;
 
+/// Smallest plan radius of a curve, m: a guard against a radius typed in
+/// km, not a design limit (straddle monorail main lines keep R ≥ 100 m, seed
+/// 000 studies 100–1000 m; depot tracks go to about 50 m).
+pub const MIN_CURVE_RADIUS_M: f64 = 10.0;
+
+/// Largest cant, degrees: a guard against cant typed in mm or percent, not
+/// a design limit (railway practice stays below about 7°: EN 13803 caps
+/// cant at 160–180 mm on 1435 mm gauge).
+pub const MAX_CANT_DEG: f64 = 15.0;
+
 impl Validator<'_> {
     /// A finite number in `(0, max]`; the error states the range and the
     /// unit in `what` ("a length in metres").

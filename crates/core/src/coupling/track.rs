@@ -87,8 +87,44 @@ pub fn component_dofs(n: usize) -> [usize; NODE_COMPONENTS] {
 pub struct SpanNodes {
     /// FE node indices along the span (x ascending).
     pub nodes: Vec<usize>,
-    /// Their x coordinates, m.
+    /// Their track coordinates (arc length along the beam's alignment), m.
     pub x_m: Vec<f64>,
+    /// Per node, the local track frame as rows (tangent, lateral, up) in
+    /// global coordinates (a curved, canted beam), or empty: the global
+    /// axes (a straight beam along x). The tables hold the nodal motion in
+    /// this frame, so the lever arms and normals of [`SectionPoint`] are in
+    /// the local canted section.
+    pub frames: Vec<[[f64; 3]; 3]>,
+}
+
+/// Nodal weights of a point force or reading: (full DOF, weight) pairs, 10
+/// on a straight beam (5 components at 2 nodes), 30 on a curved one (each
+/// local component a combination of three global DOFs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadWeights {
+    terms: [(usize, f64); 30],
+    len: usize,
+}
+
+impl LoadWeights {
+    /// Ten zero weights on DOF 0 (a point that reads nothing).
+    pub const ZERO: LoadWeights = LoadWeights {
+        terms: [(0, 0.0); 30],
+        len: 10,
+    };
+
+    /// The (DOF, weight) pairs.
+    pub fn iter(&self) -> std::slice::Iter<'_, (usize, f64)> {
+        self.terms[..self.len].iter()
+    }
+}
+
+impl IntoIterator for LoadWeights {
+    type Item = (usize, f64);
+    type IntoIter = std::iter::Take<std::array::IntoIter<(usize, f64), 30>>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.terms.into_iter().take(self.len)
+    }
 }
 
 /// Tabulated mode shapes of every track beam.
@@ -101,6 +137,8 @@ pub struct TrackModes {
     /// node of u_y, u_z, θ_x, per mode: `[(node * 3 + f) * n_modes + mode]`
     /// (for contact patches).
     cum: Vec<Vec<Vec<f64>>>,
+    /// Per beam and span, the local frame of each node (empty: global).
+    frames: Vec<Vec<Vec<[[f64; 3]; 3]>>>,
 }
 
 /// Antiderivatives ∫₀ˢ of the Hermite weights [w_a, slope_a, w_b, slope_b]
@@ -212,10 +250,15 @@ impl TrackModes {
                     .collect()
             })
             .collect();
+        let frames = beams
+            .iter()
+            .map(|spans| vec![Vec::new(); spans.len()])
+            .collect();
         Ok(TrackModes {
             n_modes,
             beams,
             cum,
+            frames,
         })
     }
 
@@ -250,7 +293,18 @@ impl TrackModes {
                     .map(|sp| {
                         let mut values =
                             Vec::with_capacity(sp.nodes.len() * NODE_COMPONENTS * n_cols);
-                        for &n in &sp.nodes {
+                        for (k, &n) in sp.nodes.iter().enumerate() {
+                            if let Some(r) = sp.frames.get(k) {
+                                // Local (u_lat, θ_up, u_up, θ_lat, θ_tan).
+                                let g =
+                                    |c: &[f64], d: usize| c.get(6 * n + d).copied().unwrap_or(0.0);
+                                for (row, rot) in [(1, 0), (2, 3), (2, 0), (1, 3), (0, 3)] {
+                                    values.extend(cols.iter().map(|c| {
+                                        (0..3).map(|i| r[row][i] * g(c, rot + i)).sum::<f64>()
+                                    }));
+                                }
+                                continue;
+                            }
                             for dof in component_dofs(n) {
                                 values.extend(
                                     cols.iter().map(|c| c.get(dof).copied().unwrap_or(0.0)),
@@ -266,19 +320,25 @@ impl TrackModes {
                     .collect()
             })
             .collect();
-        TrackModes::new(n_cols, tables)
+        let mut out = TrackModes::new(n_cols, tables)?;
+        for (b, spans) in beams.iter().enumerate() {
+            for (i, sp) in spans.iter().enumerate() {
+                if !sp.frames.is_empty() {
+                    if sp.frames.len() != sp.nodes.len() {
+                        return Err(format!("beam {b} span {i}: node frames and nodes disagree"));
+                    }
+                    out.frames[b][i] = sp.frames.clone();
+                }
+            }
+        }
+        Ok(out)
     }
 
     /// Generalized nodal weights of a unit force along `point`'s normal at
     /// `x` on `beam` — the transpose of the interpolation, so that a load
     /// vector f with f\[dof\] += F·w does the same virtual work as the point
     /// force. `None` off the bridge or without FE node numbers.
-    pub fn load_weights(
-        &self,
-        beam: usize,
-        x: f64,
-        point: &SectionPoint,
-    ) -> Option<[(usize, f64); 10]> {
+    pub fn load_weights(&self, beam: usize, x: f64, point: &SectionPoint) -> Option<LoadWeights> {
         let loc = self.locate(beam, x)?;
         self.weights_at(beam, loc, point)
     }
@@ -291,7 +351,7 @@ impl TrackModes {
         span: usize,
         x: f64,
         point: &SectionPoint,
-    ) -> Option<[(usize, f64); 10]> {
+    ) -> Option<LoadWeights> {
         let t = self.beams.get(beam)?.get(span)?;
         let n = t.x_m.len();
         let x = x.clamp(t.x_m[0], t.x_m[n - 1]);
@@ -309,12 +369,7 @@ impl TrackModes {
         self.weights_at(beam, loc, point)
     }
 
-    fn weights_at(
-        &self,
-        beam: usize,
-        loc: Location,
-        point: &SectionPoint,
-    ) -> Option<[(usize, f64); 10]> {
+    fn weights_at(&self, beam: usize, loc: Location, point: &SectionPoint) -> Option<LoadWeights> {
         let t = &self.beams[beam][loc.span];
         if t.nodes.is_empty() {
             return None;
@@ -324,12 +379,30 @@ impl TrackModes {
         let (h, l) = (w.h, w.l);
         let ca = [ny * h[0], ny * h[1], nz * h[0], -nz * h[1], arm * l[0]];
         let cb = [ny * h[2], ny * h[3], nz * h[2], -nz * h[3], arm * l[1]];
-        let da = component_dofs(t.nodes[loc.element]);
-        let db = component_dofs(t.nodes[loc.element + 1]);
-        let mut out = [(0usize, 0.0f64); 10];
-        for c in 0..NODE_COMPONENTS {
-            out[c] = (da[c], ca[c]);
-            out[NODE_COMPONENTS + c] = (db[c], cb[c]);
+        let (na, nb) = (t.nodes[loc.element], t.nodes[loc.element + 1]);
+        let mut out = LoadWeights::ZERO;
+        let frames = &self.frames[beam][loc.span];
+        if frames.is_empty() {
+            let (da, db) = (component_dofs(na), component_dofs(nb));
+            for c in 0..NODE_COMPONENTS {
+                out.terms[c] = (da[c], ca[c]);
+                out.terms[NODE_COMPONENTS + c] = (db[c], cb[c]);
+            }
+            return Some(out);
+        }
+        // Local component = row of R times the global translation or
+        // rotation, so its weight spreads over three global DOFs.
+        out.len = 30;
+        for (k, (n, w)) in [(na, ca), (nb, cb)].into_iter().enumerate() {
+            let r = &frames[loc.element + k];
+            for (c, (row, rot)) in [(1, 0), (2, 3), (2, 0), (1, 3), (0, 3)]
+                .into_iter()
+                .enumerate()
+            {
+                for i in 0..3 {
+                    out.terms[15 * k + 3 * c + i] = (6 * n + rot + i, w[c] * r[row][i]);
+                }
+            }
         }
         Some(out)
     }
@@ -844,8 +917,16 @@ mod tests {
         let u: Vec<f64> = (0..6 * 13)
             .map(|i| ((i * 37 % 11) as f64 - 5.0) * 1e-3)
             .collect();
-        let tm =
-            TrackModes::from_full_vectors(&[vec![SpanNodes { nodes, x_m }]], 1, |_| &u).unwrap();
+        let tm = TrackModes::from_full_vectors(
+            &[vec![SpanNodes {
+                nodes: nodes.clone(),
+                x_m: x_m.clone(),
+                frames: Vec::new(),
+            }]],
+            1,
+            |_| &u,
+        )
+        .unwrap();
         let p = SectionPoint {
             lever_y_m: -0.425,
             lever_z_m: 0.3,
@@ -860,6 +941,29 @@ mod tests {
             assert!((work - psi[0]).abs() < 1e-15, "{x}: {work} vs {}", psi[0]);
         }
         assert!(tm.load_weights(0, 6.1, &p).is_none());
+        // Curved, canted beam: node frames rotated about z by a heading and
+        // about the tangent by a cant; the same identity through the
+        // rotated tables.
+        let frames: Vec<[[f64; 3]; 3]> = (0..4)
+            .map(|k| {
+                let (h, c) = (0.1 * k as f64, 0.05 + 0.02 * k as f64);
+                let (t, n) = ([h.cos(), h.sin(), 0.0], [-h.sin(), h.cos(), 0.0]);
+                let lat = [c.cos() * n[0], c.cos() * n[1], -c.sin()];
+                let up = [c.sin() * n[0], c.sin() * n[1], c.cos()];
+                [t, lat, up]
+            })
+            .collect();
+        let curved =
+            TrackModes::from_full_vectors(&[vec![SpanNodes { nodes, x_m, frames }]], 1, |_| &u)
+                .unwrap();
+        for &x in &[0.0, 0.7, 2.2, 5.9] {
+            let (mut psi, mut dpsi) = ([0.0], [0.0]);
+            curved.contact(0, x, &p, &mut psi, &mut dpsi);
+            let w = curved.load_weights(0, x, &p).unwrap();
+            assert_eq!(w.iter().count(), 30);
+            let work: f64 = w.iter().map(|&(d, wv)| wv * u[d]).sum();
+            assert!((work - psi[0]).abs() < 1e-15, "{x}: {work} vs {}", psi[0]);
+        }
     }
 
     /// Two spans meeting at x = 10 with linear vertical fields that differ

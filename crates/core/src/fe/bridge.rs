@@ -7,6 +7,20 @@
 //! z = z_seat (the tallest pier plus its cap, else 0); beam axes (shear
 //! centres) at z_seat + bearing offset; pier columns on y = 0 with their
 //! feet at z_seat − cap − height.
+//!
+//! In a plan curve ([`BridgeInput::alignment`]) the same layout follows the
+//! centre line: x is the arc length along it (support lines at the same
+//! stations), every lateral offset y is taken along the plan normal at that
+//! station (support lines, pier caps, cross-beams and bracing are radial,
+//! piers stand on the centre line under each support line), and track beam
+//! b follows the parallel alignment at y_b (radius R − y_b), its nodes at
+//! the stations abreast of the centre-line stations. Track-beam elements
+//! are straight chords between their nodes (the polygon converges to the
+//! curved girder as the elements shorten, tested), each with local z the
+//! canted `up` of the alignment at its middle, so plan bending couples with
+//! torsion through the geometry. Bearings act in the plan frame of their
+//! support line (longitudinal = tangent). Pier section axes stay global
+//! (exact for round and square columns).
 
 use super::FeError;
 use super::frame::Vec3;
@@ -16,6 +30,7 @@ use super::input::{
 };
 use super::model::{Group, Model, ModelBuilder, NodeRef, PointMass};
 use super::section::{BeamProperties, Section};
+use crate::alignment::Alignment;
 use nalgebra::Matrix3;
 
 /// The axis nodes of one track beam over one span.
@@ -27,6 +42,12 @@ pub struct SpanAxis {
     pub x_end_m: f64,
     /// Axis nodes in ascending x, first at the span start, last at its end.
     pub nodes: Vec<usize>,
+    /// Track coordinate of each node: the arc length along this beam's own
+    /// alignment (= the node's x on a straight bridge), m.
+    pub stations_m: Vec<f64>,
+    /// Local track frame of each node, rows (tangent, lateral, up) incl.
+    /// cant; empty on a straight bridge (the global axes).
+    pub frames: Vec<[[f64; 3]; 3]>,
 }
 
 /// Where a track beam is and what its surfaces are (for the contact code).
@@ -42,6 +63,59 @@ pub struct TrackBeamGeometry {
     pub half_width_m: f64,
     /// Per span, its axis nodes.
     pub spans: Vec<SpanAxis>,
+    /// This beam's own alignment (the centre line offset by `y_m`); `None`
+    /// on a straight bridge.
+    pub alignment: Option<Alignment>,
+}
+
+/// Places points of the bridge layout: straight along x, or along the
+/// plan alignment of the centre line (module docs).
+struct Layout<'a>(Option<&'a Alignment>);
+
+impl Layout<'_> {
+    /// Plan tangent and normal at centre station `x`.
+    fn axes2(a: &Alignment, x: f64) -> ([f64; 3], [f64; 3]) {
+        let t = a.frame(x).tangent;
+        (t, [-t[1], t[0], 0.0])
+    }
+
+    /// The point at centre station `x`, plan offset `y`, height `z`.
+    fn point(&self, x: f64, y: f64, z: f64) -> Vec3 {
+        match self.0 {
+            None => Vec3::new(x, y, z),
+            Some(a) => {
+                let o = a.frame(x).origin_m;
+                let (_, n) = Self::axes2(a, x);
+                Vec3::new(o[0] + y * n[0], o[1] + y * n[1], z)
+            }
+        }
+    }
+
+    /// A vector (along, lateral, up) in the plan frame at station `x`.
+    fn vector(&self, x: f64, along: f64, lateral: f64, up: f64) -> Vec3 {
+        match self.0 {
+            None => Vec3::new(along, lateral, up),
+            Some(a) => {
+                let (t, n) = Self::axes2(a, x);
+                Vec3::new(
+                    along * t[0] + lateral * n[0],
+                    along * t[1] + lateral * n[1],
+                    up,
+                )
+            }
+        }
+    }
+
+    /// The plan frame at station `x` (rows tangent, normal, z).
+    fn axes(&self, x: f64) -> Matrix3<f64> {
+        match self.0 {
+            None => Matrix3::identity(),
+            Some(a) => {
+                let (t, n) = Self::axes2(a, x);
+                Matrix3::new(t[0], t[1], 0.0, n[0], n[1], 0.0, 0.0, 0.0, 1.0)
+            }
+        }
+    }
 }
 
 /// One pier column.
@@ -203,6 +277,18 @@ impl BridgeModel {
             pier_heights.iter().fold(0.0f64, |m, h| m.max(*h)) + cap
         };
         let z_axis = z_seat + bearing_offset;
+        let align = b.alignment.as_ref().filter(|a| !a.is_straight());
+        let layout = Layout(align);
+        let lines: Vec<Option<Alignment>> = match align {
+            None => vec![None; ys.len()],
+            Some(a) => ys
+                .iter()
+                .map(|&y| a.try_offset(y).map(Some))
+                .collect::<Result<_, _>>()
+                .map_err(|e| FeError::Build(format!("track beam alignment: {e}")))?,
+        };
+        // Centre-line station of every track-beam node.
+        let mut station = std::collections::HashMap::new();
 
         // Stations of each span: ends, quarter points, cross-beams, panels.
         let span_stations: Vec<Vec<f64>> = (0..n_spans)
@@ -321,31 +407,50 @@ impl BridgeModel {
                             && prev_end.is_some();
                         let node = match (shared, prev_end) {
                             (true, Some(p)) => p,
-                            _ => mb.add_node(Vec3::new(x, y, z_axis)),
+                            _ => mb.add_node(layout.point(x, y, z_axis)),
                         };
+                        station.insert(node, x);
                         nodes.push(node);
                     }
                 }
                 for w in nodes.windows(2) {
-                    let xm = 0.5 * (mb.node(w[0]).x + mb.node(w[1]).x);
+                    let xm = 0.5 * (station[&w[0]] + station[&w[1]]);
                     let section = segments[si]
                         .iter()
                         .find(|(a, c, _)| *a < xm && xm < *c)
                         .map_or(beam_props, |s| s.2);
-                    mb.add_beam(
+                    let up = align.map(|a| {
+                        let u = a.frame(xm).up;
+                        Vec3::new(u[0], u[1], u[2])
+                    });
+                    mb.add_beam_rolled(
                         NodeRef::at(w[0]),
                         NodeRef::at(w[1]),
                         section,
                         shear,
                         mass,
                         Group::TrackBeam { beam: bi, span: si },
+                        up,
                     )?;
                 }
                 prev_end = nodes.last().copied();
+                let (stations_m, frames) = match &lines[bi] {
+                    None => (nodes.iter().map(|n| mb.node(*n).x).collect(), Vec::new()),
+                    Some(line) => {
+                        let st: Vec<f64> = nodes
+                            .iter()
+                            .map(|n| line.station_from_base_m(station[n]))
+                            .collect();
+                        let fr = st.iter().map(|&s| line.frame(s).rows()).collect();
+                        (st, fr)
+                    }
+                };
                 spans.push(SpanAxis {
-                    x_start_m: x0,
-                    x_end_m: support_x[si + 1],
+                    x_start_m: stations_m[0],
+                    x_end_m: stations_m[stations_m.len() - 1],
                     nodes,
+                    stations_m,
+                    frames,
                 });
             }
             geometry.push(TrackBeamGeometry {
@@ -354,6 +459,7 @@ impl BridgeModel {
                 running_surface_height_m: running,
                 half_width_m: half_width,
                 spans,
+                alignment: lines[bi].clone(),
             });
         }
 
@@ -367,8 +473,8 @@ impl BridgeModel {
                 let z_top = z_seat - p.cap_height_m;
                 let z_base = z_top - height;
                 let column = mb.add_member(
-                    Vec3::new(x, 0.0, z_base),
-                    Vec3::new(x, 0.0, z_top),
+                    layout.point(x, 0.0, z_base),
+                    layout.point(x, 0.0, z_top),
                     subdivide(0.0, height, h),
                     props,
                     shear,
@@ -402,10 +508,12 @@ impl BridgeModel {
 
         // Bearings.
         let seat = |support: usize, y: f64| -> Option<NodeRef> {
-            piers
-                .iter()
-                .find(|p| p.support == support)
-                .map(|p| NodeRef::offset(p.top_node, Vec3::new(0.0, y, p.cap_height_m)))
+            piers.iter().find(|p| p.support == support).map(|p| {
+                NodeRef::offset(
+                    p.top_node,
+                    layout.vector(support_x[support], 0.0, y, p.cap_height_m),
+                )
+            })
         };
         let bearing = |mb: &mut ModelBuilder, node: usize, support: usize, y: f64, fixed: bool| {
             let comps = if fixed {
@@ -416,7 +524,7 @@ impl BridgeModel {
             mb.connect(
                 NodeRef::offset(node, Vec3::new(0.0, 0.0, -bearing_offset)),
                 seat(support, y),
-                Matrix3::identity(),
+                layout.axes(support_x[support]),
                 comps,
                 Group::Bearing,
             )
@@ -447,22 +555,30 @@ impl BridgeModel {
             {
                 for w in g.spans.windows(2) {
                     let (ea, sb) = (w[0].nodes[w[0].nodes.len() - 1], w[1].nodes[0]);
-                    mb.add_constraint(vec![(6 * ea + 1, 1.0), (6 * sb + 1, -1.0)]);
+                    match align {
+                        None => mb.add_constraint(vec![(6 * ea + 1, 1.0), (6 * sb + 1, -1.0)]),
+                        // Equal displacement along the plan normal.
+                        Some(_) => {
+                            let n = layout.vector(station[&ea], 0.0, 1.0, 0.0);
+                            mb.add_constraint(vec![
+                                (6 * ea, n.x),
+                                (6 * ea + 1, n.y),
+                                (6 * sb, -n.x),
+                                (6 * sb + 1, -n.y),
+                            ]);
+                        }
+                    }
                 }
             }
         }
 
         // Members between the two beams.
-        let node_at = |g: &TrackBeamGeometry, span: usize, x: f64, mb: &ModelBuilder| {
+        let node_at = |g: &TrackBeamGeometry, span: usize, x: f64, _: &ModelBuilder| {
             let s = &g.spans[span];
             s.nodes
                 .iter()
                 .copied()
-                .min_by(|a, c| {
-                    (mb.node(*a).x - x)
-                        .abs()
-                        .total_cmp(&(mb.node(*c).x - x).abs())
-                })
+                .min_by(|a, c| (station[a] - x).abs().total_cmp(&(station[c] - x).abs()))
                 .unwrap_or(s.nodes[0])
         };
         for (bi, g) in geometry.iter().enumerate() {
@@ -494,8 +610,9 @@ impl BridgeModel {
                     positions(&b.spans_m, &support_x, c.spans.as_ref(), &c.span_fractions)
                 {
                     let (a, d) = (node_at(g0, si, x, &mb), node_at(g1, si, x, &mb));
-                    let pa = NodeRef::offset(a, Vec3::new(0.0, -half_width, c.z_offset_m));
-                    let pd = NodeRef::offset(d, Vec3::new(0.0, half_width, c.z_offset_m));
+                    let xa = station[&a];
+                    let pa = NodeRef::offset(a, layout.vector(xa, 0.0, -half_width, c.z_offset_m));
+                    let pd = NodeRef::offset(d, layout.vector(xa, 0.0, half_width, c.z_offset_m));
                     let ya = g0.y_m - half_width;
                     let yd = g1.y_m + half_width;
                     let n = subdivide(yd, ya, h);
@@ -505,11 +622,7 @@ impl BridgeModel {
                             pd
                         } else {
                             let y = ya + (yd - ya) * k as f64 / n as f64;
-                            NodeRef::at(mb.add_node(Vec3::new(
-                                mb.node(a).x,
-                                y,
-                                z_axis + c.z_offset_m,
-                            )))
+                            NodeRef::at(mb.add_node(layout.point(xa, y, z_axis + c.z_offset_m)))
                         };
                         mb.add_beam(prev, next, props, shear, mass, Group::CrossBeam)?;
                         prev = next;
@@ -519,8 +632,10 @@ impl BridgeModel {
             if let Some(br) = &b.bracing {
                 let props = props(&br.section);
                 let dz = br.z_offset_m;
-                let p0 = |n: usize| NodeRef::offset(n, Vec3::new(0.0, -half_width, dz));
-                let p1 = |n: usize| NodeRef::offset(n, Vec3::new(0.0, half_width, dz));
+                let p0 =
+                    |n: usize| NodeRef::offset(n, layout.vector(station[&n], 0.0, -half_width, dz));
+                let p1 =
+                    |n: usize| NodeRef::offset(n, layout.vector(station[&n], 0.0, half_width, dz));
                 let n = br.panels_per_span.max(1);
                 let panel_points: Vec<f64> = (0..=n).map(|k| k as f64 / n as f64).collect();
                 for si in 0..n_spans {

@@ -7,6 +7,7 @@
 use super::beam::MassMatrix;
 use super::restraint::Restraint;
 use super::section::Section;
+use crate::alignment::Alignment;
 use serde::Deserialize;
 
 /// Largest number of nodes a bridge may generate (guards against a tiny
@@ -228,6 +229,9 @@ pub struct BridgeInput {
     pub bracing: Option<Bracing>,
     /// Adjacent span ends of simply supported spans.
     pub expansion_joints: ExpansionJoints,
+    /// Plan alignment of the bridge centre line, its arc length the x of
+    /// the support lines; `None`: straight along x (see `fe::bridge`).
+    pub alignment: Option<Alignment>,
 }
 
 impl BridgeInput {
@@ -269,6 +273,7 @@ impl BridgeInput {
             diaphragms: Vec::new(),
             bracing: None,
             expansion_joints: ExpansionJoints::Independent,
+            alignment: None,
         }
     }
 

@@ -266,6 +266,23 @@ impl ModelBuilder {
         mass: MassMatrix,
         group: Group,
     ) -> Result<usize, FeError> {
+        self.add_beam_rolled(a, b, props, shear, mass, group, None)
+    }
+
+    /// [`Self::add_beam`] with the local z axis the part of `up` normal to
+    /// the element axis (a canted track beam on a chord of a curve);
+    /// `None`: [`member_frame`]. `up` must not be parallel to the axis.
+    #[allow(clippy::too_many_arguments)]
+    pub fn add_beam_rolled(
+        &mut self,
+        a: NodeRef,
+        b: NodeRef,
+        props: BeamProperties,
+        shear: bool,
+        mass: MassMatrix,
+        group: Group,
+        up: Option<Vec3>,
+    ) -> Result<usize, FeError> {
         self.check_node(a.node)?;
         self.check_node(b.node)?;
         let pa = self.nodes[a.node] + a.offset;
@@ -278,10 +295,19 @@ impl ModelBuilder {
                 a.node, b.node
             )));
         }
+        let frame = match up {
+            None => member_frame(axis),
+            Some(up) => {
+                let ex = axis / length;
+                let ez = (up - ex * ex.dot(&up)).normalize();
+                let ey = ez.cross(&ex);
+                Matrix3::from_rows(&[ex.transpose(), ey.transpose(), ez.transpose()])
+            }
+        };
         self.beams.push(BeamElement {
             nodes: [a.node, b.node],
             offsets: [a.offset, b.offset],
-            frame: member_frame(axis),
+            frame,
             length_m: length,
             props,
             shear,

@@ -141,7 +141,8 @@ impl Structure {
                     .iter()
                     .map(|s| SpanNodes {
                         nodes: s.nodes.clone(),
-                        x_m: s.nodes.iter().map(|&n| bridge.model.nodes[n].x).collect(),
+                        x_m: s.stations_m.clone(),
+                        frames: s.frames.clone(),
                     })
                     .collect()
             })

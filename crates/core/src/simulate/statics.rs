@@ -85,8 +85,8 @@ struct JointReader {
     joint: usize,
     surface: usize,
     tyre: String,
-    before: Option<[(usize, f64); 10]>,
-    after: Option<[(usize, f64); 10]>,
+    before: Option<crate::coupling::track::LoadWeights>,
+    after: Option<crate::coupling::track::LoadWeights>,
 }
 
 /// Solves the standing train every `step_m` between its first and last
@@ -177,7 +177,7 @@ pub fn static_reference(p: &Prepared, step_m: f64) -> Result<StaticReference, Er
     let s_last = x1 - rear;
     let n_pos = ((s_last - s_first) / step_m).ceil().max(0.0) as usize + 1;
     // Per point, the weights that read its vertical and lateral displacement.
-    type Weights = [(usize, f64); 10];
+    type Weights = crate::coupling::track::LoadWeights;
     let readers: Vec<(Weights, Weights)> = p
         .points
         .iter()
@@ -185,11 +185,11 @@ pub fn static_reference(p: &Prepared, step_m: f64) -> Result<StaticReference, Er
             let v = p
                 .track
                 .load_weights_in_span(pt.beam, pt.track_span, pt.x_m, &SectionPoint::VERTICAL)
-                .unwrap_or([(0, 0.0); 10]);
+                .unwrap_or(Weights::ZERO);
             let l = p
                 .track
                 .load_weights_in_span(pt.beam, pt.track_span, pt.x_m, &SectionPoint::LATERAL)
-                .unwrap_or([(0, 0.0); 10]);
+                .unwrap_or(Weights::ZERO);
             (v, l)
         })
         .collect();
@@ -224,7 +224,7 @@ pub fn static_reference(p: &Prepared, step_m: f64) -> Result<StaticReference, Er
             out.disp_vertical_max_abs_m[i] = out.disp_vertical_max_abs_m[i].max(dv.abs());
             out.disp_lateral_max_abs_m[i] = out.disp_lateral_max_abs_m[i].max(dl.abs());
         }
-        let read = |w: &Option<[(usize, f64); 10]>| {
+        let read = |w: &Option<crate::coupling::track::LoadWeights>| {
             w.as_ref()
                 .map_or(0.0, |w| w.iter().map(|&(d, wv)| wv * u[d]).sum::<f64>())
         };

@@ -4,6 +4,7 @@
 //! file's terms.
 
 use super::spec::BearingSpec;
+use crate::alignment::Alignment;
 use crate::case::{CaseError, CaseSpec, Validator, sections};
 use crate::fe::{
     Bearings, Bracing, BridgeInput, CrossBeams, DiaphragmKind, Diaphragms, FeError, Piers,
@@ -205,7 +206,30 @@ pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseEr
         diaphragms,
         bracing,
         expansion_joints: b.expansion_joints,
+        alignment: match &b.curve {
+            Some(c) => Some(curve_alignment(c, b, v)?),
+            None => None,
+        },
     })
+}
+
+/// The centre-line alignment of `[bridge.curve]` (validated before).
+fn curve_alignment(
+    c: &crate::case::bridge::spec::CurveSpec,
+    b: &crate::case::bridge::spec::BridgeSpec,
+    v: &Validator<'_>,
+) -> Result<Alignment, CaseError> {
+    let arc = c
+        .arc_m
+        .unwrap_or(b.total_length_m() - c.start_m - 2.0 * c.transition_m);
+    Alignment::curve(
+        c.start_m,
+        c.transition_m,
+        arc,
+        c.radius_m,
+        c.cant_deg.to_radians(),
+    )
+    .map_err(|e| v.error("bridge.curve", "[…]", e.to_string()))
 }
 
 fn bearings(b: &BearingSpec, offset_below_axis_m: f64) -> Bearings {

@@ -281,6 +281,38 @@ pub struct BridgeSpec {
     /// Modelled approach spans beyond the judged ones (optional).
     #[serde(default)]
     pub approach: Option<ApproachSpec>,
+    /// A plan curve of the centre line (optional; absent = straight).
+    #[serde(default)]
+    pub curve: Option<CurveSpec>,
+}
+
+/// `[bridge.curve]`: one symmetric plan curve of the bridge centre line —
+/// `start_m` of tangent from the first judged support line, a clothoid of
+/// `transition_m`, a circular arc of `arc_m` with `radius_m` and
+/// `cant_deg`, the mirror clothoid, then straight again. Cant ramps
+/// linearly along the clothoids. Stations are arc lengths along the centre
+/// line; approach spans before the first judged support are straight.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CurveSpec {
+    /// Radius of the arc, m; > 0 turns left, < 0 right (|R| ≥ 10 m).
+    pub radius_m: f64,
+    /// Length of each clothoid transition, m (default 0: none).
+    #[serde(default)]
+    pub transition_m: f64,
+    /// Length of the arc, m (default: the rest of the judged bridge after
+    /// `start_m` and both transitions).
+    #[serde(default)]
+    pub arc_m: Option<f64>,
+    /// Tangent before the first transition, from the first judged support
+    /// line, m (default 0).
+    #[serde(default)]
+    pub start_m: f64,
+    /// Cant (bank angle) of the arc, degrees; > 0 raises the right side
+    /// (the outer side of a left curve); at most 15° in magnitude (default
+    /// 0).
+    #[serde(default)]
+    pub cant_deg: f64,
 }
 
 fn one() -> usize {

@@ -1,7 +1,11 @@
 //! Checks of `[bridge]` that serde cannot express: ranges, list lengths,
 //! references, a rough node count before meshing.
 
-use crate::case::bounds::{MAX_PIER_HEIGHT_M, MAX_SPAN_M, MAX_STRUCTURE_M, MAX_TRACK_LENGTH_M};
+use crate::case::bounds::{
+    MAX_CANT_DEG, MAX_PIER_HEIGHT_M, MAX_SPAN_M, MAX_STRUCTURE_M, MAX_TRACK_LENGTH_M,
+    MIN_CURVE_RADIUS_M,
+};
+use crate::case::bridge::spec::{BridgeSpec, CurveSpec};
 use crate::case::{CaseError, CaseSpec, Validator, sections};
 use crate::fe::{Continuity, MAX_NODES, Restraint, SupportKind};
 
@@ -244,6 +248,9 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
             )?;
         }
     }
+    if let Some(c) = &b.curve {
+        curve(v, c, b)?;
+    }
     if let Some(br) = &b.bracing {
         v.check(
             b.track_beams == 2,
@@ -304,6 +311,59 @@ fn span_list(
             &format!("{path}[{j}]"),
             s,
             format!("must be a span index from 0 to {}", n_spans - 1),
+        )?;
+    }
+    Ok(())
+}
+
+/// Checks `[bridge.curve]`: radius, cant and lengths within their bounds,
+/// an arc left after the tangent and both transitions, beams inside the
+/// radius.
+fn curve(v: &Validator<'_>, c: &CurveSpec, b: &BridgeSpec) -> Result<(), CaseError> {
+    let p = "bridge.curve";
+    v.check(
+        c.radius_m.is_finite() && c.radius_m.abs() >= MIN_CURVE_RADIUS_M,
+        &format!("{p}.radius_m"),
+        crate::case::bounds::number(c.radius_m),
+        format!(
+            "must be a radius in metres of magnitude at least {MIN_CURVE_RADIUS_M} (> 0 turns left, < 0 right)"
+        ),
+    )?;
+    v.magnitude_at_most(
+        &format!("{p}.cant_deg"),
+        c.cant_deg,
+        MAX_CANT_DEG,
+        "a cant in degrees",
+    )?;
+    let len = "a length in metres";
+    v.non_negative_at_most(
+        &format!("{p}.transition_m"),
+        c.transition_m,
+        MAX_TRACK_LENGTH_M,
+        len,
+    )?;
+    v.non_negative_at_most(&format!("{p}.start_m"), c.start_m, MAX_TRACK_LENGTH_M, len)?;
+    let arc = c
+        .arc_m
+        .unwrap_or(b.total_length_m() - c.start_m - 2.0 * c.transition_m);
+    match c.arc_m {
+        Some(a) => v.positive_at_most(&format!("{p}.arc_m"), a, MAX_TRACK_LENGTH_M, len)?,
+        None => v.check(
+            arc > 0.0,
+            &format!("{p}.transition_m"),
+            crate::case::bounds::number(c.transition_m),
+            format!(
+                "start_m + 2 × transition_m must be shorter than the judged bridge ({} m) to leave an arc; or give arc_m",
+                b.total_length_m()
+            ),
+        )?,
+    }
+    if let Some(s) = b.beam_spacing_m {
+        v.check(
+            s / 2.0 < c.radius_m.abs(),
+            &format!("{p}.radius_m"),
+            crate::case::bounds::number(c.radius_m),
+            format!("must exceed half the beam spacing ({} m)", s / 2.0),
         )?;
     }
     Ok(())
