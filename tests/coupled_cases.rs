@@ -277,10 +277,19 @@ fn multibody_train_standing_on_the_fe_bridge_conserves_energy() {
     // loads, the 15-DOF car standing on span 1 of the Chongqing bridge,
     // released from a perturbed state. Average-acceleration Newmark conserves
     // T + U − F·u exactly; tolerance 1e-6 of the kinetic-energy scale.
-    let c = case(
-        "chongqing-pc-22m.toml",
-        &[("train.cars", "1"), ("modal.n_modes", "30")],
+    let (worst, scale) = standing_car_energy_drift("chongqing-pc-22m.toml", 40.0);
+    assert!(scale > 0.0);
+    assert!(
+        worst / scale < 1e-6,
+        "energy drift {worst} J on a kinetic scale {scale} J"
     );
+}
+
+/// The undamped 15-DOF car of `rel` standing at `pos` (front) on its FE
+/// bridge, released from a perturbed state: the worst drift of
+/// T + U − F·u over 3000 steps, and the kinetic-energy scale (J).
+pub(crate) fn standing_car_energy_drift(rel: &str, pos: f64) -> (f64, f64) {
+    let c = case(rel, &[("train.cars", "1"), ("modal.n_modes", "30")]);
     let p = Prepared::new(&c).unwrap();
     let (mut cars, mut contacts, _) = vehicles::multibody(&p.train, &p.section);
     for car in cars.iter_mut() {
@@ -291,7 +300,6 @@ fn multibody_train_standing_on_the_fe_bridge_conserves_energy() {
     }
     let nm = p.modal.n_modes();
     let steps = 3000;
-    let pos = 40.0;
     let mut sys = CoupledSystem::new(
         ModalBlock {
             omega: p.modal.omega_rad_s.clone(),
@@ -349,11 +357,7 @@ fn multibody_train_standing_on_the_fe_bridge_conserves_energy() {
         scale = scale.max(k);
     })
     .unwrap();
-    assert!(scale > 0.0);
-    assert!(
-        worst / scale < 1e-6,
-        "energy drift {worst} J on a kinetic scale {scale} J"
-    );
+    (worst, scale)
 }
 
 /// The judged headline values: per beam-0 span maxima of deflections and

@@ -219,3 +219,124 @@ fn curved_arc_out_of_plane_modes_match_the_coupled_bending_torsion_closed_form()
         }
     }
 }
+
+#[test]
+fn the_shipped_curved_case_is_the_straight_24m_viaduct_as_the_radius_grows() {
+    // cases/chongqing-curved-24m.toml at R = 10⁶ m against the straight
+    // Chongqing viaduct with the same 24 m spans: the same modes (1e-4);
+    // at its own R = 300 m it builds, every track-beam node on its radius
+    // (R ∓ 1.85 m from the centre (0, R) over the judged spans), and its
+    // first modes move by less than a few per cent (a gentle curve).
+    let straight = load_case(
+        "chongqing-pc-22m.toml",
+        &[(
+            "bridge.spans_m",
+            toml::Value::Array(vec![f(24.0), f(24.0), f(24.0)]),
+        )],
+    );
+    let (_, s) = modes_of(&straight);
+    let (_, c) = modes_of(&load_case(
+        "chongqing-curved-24m.toml",
+        &[("bridge.curve.radius_m", f(1e6))],
+    ));
+    for (a, b) in s.modes.iter().zip(&c.modes).take(40) {
+        assert_rel(
+            &format!("mode {} [Hz]", a.index),
+            b.frequency_hz,
+            a.frequency_hz,
+            1e-4,
+        );
+    }
+    let (bridge, curved) = modes_of(&load_case("chongqing-curved-24m.toml", &[]));
+    let r = 300.0;
+    for (g, radius) in bridge.track_beams.iter().zip([r - 1.85, r + 1.85]) {
+        // Judged spans: 1..=3 (one approach span per end).
+        for sp in &g.spans[1..4] {
+            for &n in &sp.nodes {
+                let v = bridge.model.nodes[n];
+                let d = (v.x * v.x + (v.y - r).powi(2)).sqrt();
+                assert!((d - radius).abs() < 1e-9, "{d} vs {radius}");
+            }
+        }
+    }
+    for (a, b) in s.modes.iter().zip(&curved.modes).take(5) {
+        assert_rel(
+            &format!("R = 300 m, mode {} [Hz]", a.index),
+            b.frequency_hz,
+            a.frequency_hz,
+            0.05,
+        );
+    }
+}
+
+#[test]
+fn a_car_standing_in_the_curve_conserves_energy() {
+    // Conservation law, as for the straight viaduct
+    // (coupled_cases::multibody_train_standing_on_the_fe_bridge_conserves_energy):
+    // undamped car and bridge released from a perturbed state on the judged
+    // spans of the curved case (R = 300 m; the contacts read the
+    // rotated, canted mode tables): T + U − F·u constant within 1e-6 of the
+    // kinetic-energy scale (average-acceleration Newmark conserves it).
+    let (worst, scale) =
+        crate::coupled_cases::standing_car_energy_drift("chongqing-curved-24m.toml", 40.0);
+    assert!(scale > 0.0);
+    assert!(
+        worst / scale < 1e-6,
+        "energy drift {worst} J on a kinetic scale {scale} J"
+    );
+}
+
+#[test]
+fn in_plane_modes_of_a_ring_match_the_inextensional_closed_form() {
+    // Independent calculation for in-plane bending of a curved beam: the
+    // free circular ring, whose flexural modes (inextensional, Hoppe 1871;
+    // Blevins, Formulas for Natural Frequency and Mode Shape, Table 9-1)
+    // are ω_k = k(k² − 1)/√(k² + 1) · √(EI_z/(m R⁴)), k = 2, 3, …, each a
+    // degenerate pair. R = 30 m with the box (radius of gyration 0.29 m):
+    // extensibility shifts them by ~(r/R)² ≈ 1e-4. 120 chord elements,
+    // out-of-plane DOFs held (the families decouple), the three in-plane
+    // rigid motions skipped. Tolerance 1 % for k = 2..4.
+    let (r, n) = (30.0, 120);
+    let p = arc_props();
+    let mut mb = ModelBuilder::new();
+    let nodes: Vec<usize> = (0..n)
+        .map(|i| {
+            let th = TAU * i as f64 / n as f64;
+            mb.add_node(Vec3::new(r * th.cos(), r * th.sin(), 0.0))
+        })
+        .collect();
+    for i in 0..n {
+        mb.add_beam(
+            monorail_vbi_core::fe::NodeRef::at(nodes[i]),
+            monorail_vbi_core::fe::NodeRef::at(nodes[(i + 1) % n]),
+            p,
+            false,
+            MassMatrix::Consistent,
+            Group::Other,
+        )
+        .unwrap();
+    }
+    for &k in &nodes {
+        for d in [2, 3, 4] {
+            mb.fix(k, d).unwrap();
+        }
+    }
+    let model = mb.build().unwrap();
+    let modes = eigen::dense_modes(&model.k, &model.m).unwrap();
+    let fe: Vec<f64> = modes.eigenvalues[3..]
+        .iter()
+        .map(|x| x.sqrt() / TAU)
+        .collect();
+    // The three rigid motions are (numerically) zero.
+    let f_rigid = modes.eigenvalues[2].abs().sqrt() / TAU;
+    let scale =
+        (p.youngs_modulus_pa * p.section.i_z_m4 / (p.mass_per_length_kg_per_m * r.powi(4))).sqrt();
+    assert!(f_rigid < 1e-3 * scale, "{f_rigid}");
+    for (j, k) in [2.0f64, 3.0, 4.0].into_iter().enumerate() {
+        let exact = k * (k * k - 1.0) / (k * k + 1.0).sqrt() * scale / TAU;
+        for m in [2 * j, 2 * j + 1] {
+            println!("ring k = {k}: {} Hz vs {exact} Hz", fe[m]);
+            assert_rel(&format!("ring k = {k} [Hz]"), fe[m], exact, 0.01);
+        }
+    }
+}

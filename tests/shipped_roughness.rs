@@ -128,7 +128,8 @@ fn seed004_car_alone_on_a_smooth_track_keeps_every_tyre_pressed() {
 #[test]
 fn every_shipped_case_is_covered() {
     // The three tests above are the shipped run cases: every file in cases/
-    // that is a case (the others are sweep grids over them).
+    // that is a case (the others are sweep grids over them); the curved
+    // case is covered by tests/curved_beams.rs.
     let mut found: Vec<String> = std::fs::read_dir(case_path(""))
         .unwrap()
         .filter_map(|e| {
@@ -141,6 +142,7 @@ fn every_shipped_case_is_covered() {
     assert_eq!(
         found,
         [
+            "chongqing-curved-24m.toml",
             "chongqing-pc-22m.toml",
             "seed004-car-alone.toml",
             "wuhu-composite-28.71m.toml"

@@ -78,6 +78,8 @@ pub struct RunLog {
     values: Vec<f64>,
     beam_y_m: f64,
     beam_z_m: f64,
+    /// The alignment of the beam the cars ride (a curved bridge).
+    car_line: Option<crate::alignment::Alignment>,
     last_t_ns: u64,
 }
 
@@ -119,6 +121,10 @@ impl RunLog {
             }
             None => (0.0, 0.0),
         };
+        let car_line = p
+            .bridge
+            .as_ref()
+            .and_then(|b| b.track_beams[p.section.beam].alignment.clone());
         let multibody = matches!(p.fidelity, Fidelity::Multibody | Fidelity::Decoupled);
         if opts.level == LogLevel::Full {
             // Every multibody run starts from each car's static equilibrium.
@@ -279,6 +285,7 @@ impl RunLog {
             values: Vec::with_capacity(64),
             beam_y_m,
             beam_z_m,
+            car_line,
             last_t_ns: 0,
         })
     }
@@ -338,13 +345,21 @@ impl FrameSink for RunLog {
                 // Motion from the static equilibrium: it holds the beam's
                 // deflection under the car, drawn magnified like the beam.
                 let get = |s: usize| c.pose[s].map(|i| f.view.x[i] - c.rest[s]).unwrap_or(0.0);
+                let s = f.position_m - c.offset_m;
+                let z = self.beam_z_m + 0.5 * CAR_BOX_HEIGHT_M;
+                // In a curve the box stands on its beam's alignment at the
+                // car's track coordinate, turned to its heading (cant not
+                // drawn).
+                let (position_m, heading_rad) = match &self.car_line {
+                    None => ([s, self.beam_y_m, z], 0.0),
+                    Some(line) => {
+                        let o = line.frame(s).origin_m;
+                        ([o[0], o[1], z], line.heading_rad(s))
+                    }
+                };
                 let pose = CarPose {
-                    position_m: [
-                        f.position_m - c.offset_m,
-                        self.beam_y_m,
-                        self.beam_z_m + 0.5 * CAR_BOX_HEIGHT_M,
-                    ],
-                    heading_rad: 0.0,
+                    position_m,
+                    heading_rad,
                     displacement_m: [0.0, get(0), get(1)],
                     rotation_rad: [get(2), get(3), get(4)],
                 };

@@ -356,4 +356,66 @@ spans = [2]
             );
         }
     }
+
+    #[test]
+    fn bad_curves_are_errors_naming_the_key() {
+        for (extra, key, needle) in [
+            ("radius_m = 0.0", "bridge.curve.radius_m", "at least 10"),
+            ("radius_m = -5.0", "bridge.curve.radius_m", "at least 10"),
+            (
+                "radius_m = 300.0\ncant_deg = 20.0",
+                "bridge.curve.cant_deg",
+                "from -15 to 15",
+            ),
+            (
+                "radius_m = 300.0\ntransition_m = 40.0",
+                "bridge.curve.transition_m",
+                "leave an arc",
+            ),
+            (
+                "radius_m = 300.0\narc_m = -1.0",
+                "bridge.curve.arc_m",
+                "greater than 0",
+            ),
+            ("radius = 300.0", "radius", "did you mean \"radius_m\""),
+        ] {
+            let text = viaduct(&format!("[bridge.curve]\n{extra}\n"));
+            let e = Case::from_toml_str(&text, "t.toml", ".").unwrap_err();
+            let s = e.to_string();
+            assert!(s.contains(key) && s.contains(needle), "{extra}: {s}");
+        }
+    }
+
+    #[test]
+    fn a_curved_viaduct_puts_each_beam_on_its_own_radius() {
+        // A left arc of R = 200 m from x = 0 over the 66 m viaduct, centre
+        // (0, R): beam 0 (left) on R − s/2, beam 1 on R + s/2, the piers on
+        // R; each beam's track coordinate ends at its own arc length.
+        let r = 200.0;
+        let b = input(&viaduct(&format!(
+            "[bridge.curve]\nradius_m = {r}\ncant_deg = 3.0\n"
+        )));
+        let m = crate::fe::BridgeModel::build(&b).unwrap();
+        let d = |n: usize| {
+            let v = m.model.nodes[n];
+            (v.x * v.x + (v.y - r).powi(2)).sqrt()
+        };
+        for (g, radius) in m.track_beams.iter().zip([r - 1.85, r + 1.85]) {
+            for sp in &g.spans {
+                for &n in &sp.nodes {
+                    assert!((d(n) - radius).abs() < 1e-9, "{} vs {radius}", d(n));
+                }
+                assert_eq!(sp.frames.len(), sp.nodes.len());
+            }
+            let last = g.spans.last().unwrap();
+            let end = last.stations_m[last.stations_m.len() - 1];
+            assert!((end - 66.0 * radius / r).abs() < 1e-9, "{end}");
+        }
+        for p in &m.piers {
+            assert!((d(p.top_node) - r).abs() < 1e-9);
+        }
+        // The canted frame of a node: up leans towards the centre by 3°.
+        let f = m.track_beams[0].spans[1].frames[0];
+        assert!((f[2][2] - 3.0f64.to_radians().cos()).abs() < 1e-12);
+    }
 }
