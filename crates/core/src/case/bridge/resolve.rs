@@ -377,7 +377,7 @@ spans = [2]
                 "bridge.curve.arc_m",
                 "greater than 0",
             ),
-            ("radius = 300.0", "radius", "did you mean \"radius_m\""),
+            ("radius = 300.0", "radius", "did you mean `radius_m`"),
         ] {
             let text = viaduct(&format!("[bridge.curve]\n{extra}\n"));
             let e = Case::from_toml_str(&text, "t.toml", ".").unwrap_err();
