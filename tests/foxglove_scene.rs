@@ -62,7 +62,23 @@ fn cars_of_a_real_run_ride_on_the_drawn_beam() {
     // at 80 km/h; 40 modes keep the debug-build run short.
     // Smooth track (no [irregularity]): the cars' motion relative to the
     // beam is then the small response to the bridge alone.
-    let path = case_path("chongqing-pc-22m.toml");
+    cars_ride_on_the_drawn_beams("chongqing-pc-22m.toml");
+}
+
+#[test]
+fn cars_of_a_run_in_a_curve_ride_on_the_drawn_curved_beam() {
+    // The same check on the curved viaduct (R = 300 m): the beams are drawn
+    // through their curved nodes and each car box stands on its beam's
+    // alignment, turned to its heading. The box is a straight chord of the
+    // curve: above a bogie 4.8 m from its centre the beam lies
+    // 4.8²/(2·300) = 0.04 m to the side, within the lateral tolerance.
+    cars_ride_on_the_drawn_beams("chongqing-curved-24m.toml");
+}
+
+/// Runs `rel` smooth with two cars at 80 km/h and checks every drawn car
+/// box against the drawn running surface under its bogies.
+fn cars_ride_on_the_drawn_beams(rel: &str) {
+    let path = case_path(rel);
     let mut tree: toml::Table = std::fs::read_to_string(&path).unwrap().parse().unwrap();
     tree.remove("irregularity");
     let case = Case::from_tree(tree, "chongqing-smooth.toml", path.parent().unwrap())
@@ -126,6 +142,12 @@ fn cars_of_a_real_run_ride_on_the_drawn_beam() {
                 else {
                     continue; // on the approach, off the drawn beams
                 };
+                // In a curve the inner beam ends at a smaller x than the
+                // outer one: a bogie beyond its own beam's end is off the
+                // drawn beams too (the other beam is 3.7 m away).
+                if (at(&points(beam, 0), loc).0 - bottom.y).abs() > 1.0 {
+                    continue;
+                }
                 let (yd, zd) = at(&points(beam, 1), loc);
                 max_sag_drawn = max_sag_drawn.max(z - zd);
                 worst_z = worst_z.max((bottom.z - zd).abs());
