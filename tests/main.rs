@@ -13,6 +13,7 @@ mod car_window;
 mod coupled_analytic;
 mod coupled_cases;
 mod coupling_joints;
+mod curving;
 mod envelope;
 mod fe_closed_forms;
 mod fe_convergence;

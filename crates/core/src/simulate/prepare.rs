@@ -16,7 +16,7 @@ use crate::coupling::track::SpanNodes;
 use crate::fe::{BridgeModel, FeError};
 use crate::irregularity::{self, ProfileSet};
 use crate::modal::ModalBasis;
-use crate::vehicle::Train;
+use crate::vehicle::{TrackCurve, Train};
 
 /// The prepared case.
 pub struct Prepared {
@@ -50,6 +50,9 @@ pub struct Prepared {
     /// The judged spans as indices of the track tables (approach spans
     /// before them).
     pub judged_spans: std::ops::Range<usize>,
+    /// Curvature and cant along the track the train runs on (`None`: a
+    /// straight track, no curve loads).
+    pub curve: Option<Box<dyn TrackCurve + Send>>,
     /// Notes for the user (soft events).
     pub warnings: Vec<String>,
 }
@@ -408,6 +411,7 @@ impl Prepared {
             bridge_x_m,
             modelled_x_m,
             judged_spans,
+            curve: None,
             warnings,
         })
     }

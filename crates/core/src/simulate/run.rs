@@ -9,7 +9,7 @@ use crate::case::solver::{EliminationKind, Fidelity};
 use crate::integrate::coupled::{
     BridgeHistory, CoupledStepper, CoupledSystem, Elimination, ModalBlock,
 };
-use crate::vehicle::Train;
+use crate::vehicle::{TrackCurve, Train};
 
 /// Everything a run produced.
 #[derive(Debug, Clone)]
@@ -149,6 +149,17 @@ fn integrate(
     Ok(st.n_steps())
 }
 
+/// The multibody cars' initial states: the static equilibrium on a straight
+/// track, the quasi-static curving state where the train starts in a curve.
+fn initial_states(p: &Prepared) -> Result<Vec<nalgebra::DVector<f64>>, Error> {
+    Ok(match p.curve.as_deref() {
+        None => vehicles::static_states(&p.train)?,
+        Some(c) => {
+            vehicles::curving_states(&p.train, c, p.window.position_m[0], p.window.speed_mps[0])?
+        }
+    })
+}
+
 /// What a run integrates, per fidelity.
 enum Plan<'p> {
     /// One coupled system (multibody, sprung masses or moving forces).
@@ -177,13 +188,23 @@ impl<'p> Runner<'p> {
             zeta: p.modal.damping_ratios.clone(),
         };
         let mut warnings = p.warnings.clone();
+        if p.curve.is_some() && matches!(p.fidelity, Fidelity::Force | Fidelity::SprungMass) {
+            warnings.push(format!(
+                "{} model in a curve: its loads are the straight-track static tyre forces; the centrifugal and cant loads act only on multibody cars (solver.fidelity = \"multibody\" or \"decoupled\"; the static reference carries them)",
+                if p.fidelity == Fidelity::Force { "moving-force" } else { "sprung-mass" }
+            ));
+        }
         let (plan, probes) = match p.fidelity {
             Fidelity::Multibody => {
                 let mut sys = base_system(p, &modal);
                 let (cars, contacts, refs) = vehicles::multibody(&p.train, &p.section);
                 sys.cars = cars;
                 sys.contacts = contacts;
-                sys.initial_cars = Some(vehicles::static_states(&p.train)?);
+                sys.initial_cars = Some(initial_states(p)?);
+                sys.curving = p
+                    .curve
+                    .as_deref()
+                    .map(|c| vehicles::curve_loading(&p.train, c as &dyn TrackCurve));
                 (
                     Plan::Single(Box::new(sys)),
                     multibody_probes(&p.train, &refs),
@@ -239,7 +260,11 @@ impl<'p> Runner<'p> {
                 let (blocks, contacts, refs) = vehicles::multibody(&p.train, &p.section);
                 cars.cars = blocks;
                 cars.contacts = contacts;
-                cars.initial_cars = Some(vehicles::static_states(&p.train)?);
+                cars.initial_cars = Some(initial_states(p)?);
+                cars.curving = p
+                    .curve
+                    .as_deref()
+                    .map(|c| vehicles::curve_loading(&p.train, c as &dyn TrackCurve));
                 warnings.push(
                     "decoupled model: bridge under moving forces, cars driven by that beam motion without feedback".into(),
                 );

@@ -79,6 +79,14 @@ fn surface_name(kind: TyreKind, point: &SectionPoint) -> String {
     format!("{}{side}", kind.name())
 }
 
+/// The train's speed when its front first reaches `front_m` (the last speed
+/// if it never does), m/s.
+fn speed_at(p: &Prepared, front_m: f64) -> f64 {
+    let w = &p.window;
+    let i = w.position_m.partition_point(|&x| x < front_m);
+    w.speed_mps[i.min(w.speed_mps.len() - 1)]
+}
+
 /// One reader of a joint: a surface's displacement just before (`before`)
 /// and just after the joint, `None` on rigid ground.
 struct JointReader {
@@ -101,10 +109,15 @@ pub fn static_reference(p: &Prepared, step_m: f64) -> Result<StaticReference, Er
     let solver = StaticSolver::new(&bridge.model)?;
     let mut ws = solver.workspace();
     let n_full = bridge.model.nodes.len() * 6;
-    // Every tyre: offset, section point, static force.
+    // Every tyre: offset, section point, static force (in a curve, the
+    // quasi-static curving force, set at each position below).
     let mut tyres = Vec::new();
+    let mut curving = Vec::new();
     for car in &p.train.cars {
         let eq = car.model.static_equilibrium()?;
+        if p.curve.is_some() {
+            curving.push((tyres.len(), car.offset_m, car.model.curving_tyre_forces()?));
+        }
         for (i, t) in car.model.tyres.iter().enumerate() {
             tyres.push((
                 -car.offset_m + t.contact_m[0],
@@ -113,6 +126,7 @@ pub fn static_reference(p: &Prepared, step_m: f64) -> Result<StaticReference, Er
             ));
         }
     }
+    let mut curving_forces = vec![0.0; tyres.len()];
     // Joints of the train's beam and, per surface of the first car's tyres,
     // the weights that read it on either side.
     let beam = p.section.beam;
@@ -205,6 +219,23 @@ pub fn static_reference(p: &Prepared, step_m: f64) -> Result<StaticReference, Er
     let mut u = vec![0.0; n_full];
     for k in 0..n_pos {
         let s = (s_first + k as f64 * step_m).min(s_last);
+        if let Some(curve) = p.curve.as_deref() {
+            // The standing train in the curve carries the quasi-static
+            // curving loads of the speed it runs at there.
+            let v = speed_at(p, s);
+            for (first, offset, map) in &curving {
+                let n = map.n_tyres();
+                map.at(
+                    curve,
+                    s - offset,
+                    v,
+                    &mut curving_forces[*first..*first + n],
+                );
+            }
+            for (t, f) in tyres.iter_mut().zip(&curving_forces) {
+                t.2 = *f;
+            }
+        }
         f.fill(0.0);
         for (off, point, force) in &tyres {
             if let Some(w) = p.track.load_weights(p.section.beam, s + off, point) {

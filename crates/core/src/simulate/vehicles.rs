@@ -4,8 +4,8 @@
 
 use crate::case::vehicle::{DofName, TyreKind};
 use crate::coupling::SectionPoint;
-use crate::integrate::coupled::{CarBlock, ContactSpec, MovingForce};
-use crate::vehicle::{Train, VehicleError, VehicleModel};
+use crate::integrate::coupled::{CarBlock, ContactSpec, CurveLoading, MovingForce};
+use crate::vehicle::{TrackCurve, Train, VehicleError, VehicleModel};
 use nalgebra::{DMatrix, DVector};
 
 /// Standard gravity, m/s².
@@ -127,6 +127,39 @@ pub fn static_states(train: &Train) -> Result<Vec<DVector<f64>>, VehicleError> {
         .cars
         .iter()
         .map(|c| c.model.static_equilibrium().map(|e| e.x))
+        .collect()
+}
+
+/// The curve loads of every body of every multibody car, at each body's own
+/// track coordinate (train front + its offset).
+pub fn curve_loading<'a>(train: &Train, curve: &'a dyn TrackCurve) -> CurveLoading<'a> {
+    let mut bodies = Vec::new();
+    for (k, car) in train.cars.iter().enumerate() {
+        for b in car.model.curve_bodies() {
+            bodies.push((k, -car.offset_m + b.x_m, b));
+        }
+    }
+    CurveLoading { curve, bodies }
+}
+
+/// Each car's quasi-static curving state with the train front at
+/// `front_s_m` and the speed `speed_m_per_s`
+/// ([`VehicleModel::curving_equilibrium`]): the initial state of a run in a
+/// curve, so that only the dynamics remain in the histories.
+pub fn curving_states(
+    train: &Train,
+    curve: &dyn TrackCurve,
+    front_s_m: f64,
+    speed_m_per_s: f64,
+) -> Result<Vec<DVector<f64>>, VehicleError> {
+    train
+        .cars
+        .iter()
+        .map(|c| {
+            c.model
+                .curving_equilibrium(curve, front_s_m - c.offset_m, speed_m_per_s)
+                .map(|e| e.x)
+        })
         .collect()
 }
 

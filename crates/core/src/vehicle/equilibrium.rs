@@ -25,9 +25,18 @@ impl VehicleModel {
     /// load acts along one, there is no equilibrium and the error names the
     /// DOF that dominates it.
     pub fn static_equilibrium(&self) -> Result<StaticEquilibrium, VehicleError> {
+        self.equilibrium_under(&self.static_load())
+    }
+
+    /// Solves `(K + Σ k g gᵀ) x = f` on a smooth rigid track for a given
+    /// generalized load (gravity, preloads and any curve loads), with the
+    /// free motions of [`VehicleModel::static_equilibrium`].
+    pub(crate) fn equilibrium_under(
+        &self,
+        f: &DVector<f64>,
+    ) -> Result<StaticEquilibrium, VehicleError> {
         let k = self.rigid_track_stiffness();
-        let f = self.static_load();
-        let x = solve_free_aware(&k, &self.mass, &f).map_err(|i| VehicleError::NoEquilibrium {
+        let x = solve_free_aware(&k, &self.mass, f).map_err(|i| VehicleError::NoEquilibrium {
             dof: self.dofs[i].to_string(),
         })?;
         let zero = DVector::zeros(self.n_dofs());

@@ -66,6 +66,7 @@
 //! ```
 
 mod body;
+mod curving;
 mod equilibrium;
 mod model;
 mod modes;
@@ -75,6 +76,7 @@ mod train;
 mod tyre;
 
 pub use body::{DofName, RigidBody};
+pub use curving::{CurveBody, CurveSample, CurvingTyreForces, TrackCurve};
 pub use equilibrium::StaticEquilibrium;
 pub use model::{DofLabel, PassengerLoad, VehicleModel};
 pub use modes::NaturalMode;

@@ -7,13 +7,21 @@ use super::linear::matvec_add;
 use super::stepper::CoupledStepper;
 
 impl CoupledStepper<'_> {
-    /// F at the current geometry into `f` (modal then cars).
-    pub(super) fn external_forces(&self, f: &mut [f64]) {
+    /// F at the current geometry (that of step `n`) into `f` (modal then
+    /// cars).
+    pub(super) fn external_forces(&self, n: usize, f: &mut [f64]) {
         let nm = self.nm;
         f.fill(0.0);
         for (k, car) in self.sys.cars.iter().enumerate() {
             let o = nm + self.car_offsets[k];
             f[o..o + car.load.len()].copy_from_slice(car.load.as_slice());
+        }
+        if let Some(c) = &self.sys.curving {
+            let (s, v) = (self.sys.position_m[n], self.sys.speed_mps[n]);
+            for (car, offset, body) in &c.bodies {
+                let o = nm + self.car_offsets[*car];
+                body.add_load(&c.curve.curve_at(s + offset), v, &mut f[o..]);
+            }
         }
         let ct = &self.contacts;
         for (i, t) in ct.tyres.iter().enumerate() {
@@ -108,7 +116,7 @@ impl CoupledStepper<'_> {
         let nm = self.nm;
         let ntot = nm + self.nv;
         let fa = 1.0 + self.alpha;
-        self.external_forces(rhs);
+        self.external_forces(n1, rhs);
         self.internal_forces(n1, true, fint);
         for i in 0..ntot {
             rhs[i] = fa * (rhs[i] - fint[i]) + self.g_prev[i];
@@ -205,7 +213,7 @@ mod tests {
         // F: preload + k r + c ṙ per tyre (A 6120 N, B 3410 N), on the beam
         // along −ψ, on the car along g; the moving force along −ψ = −1.
         let mut f = vec![0.0; 3];
-        st.external_forces(&mut f);
+        st.external_forces(0, &mut f);
         close(
             "F",
             &f,
@@ -254,7 +262,7 @@ mod tests {
 
         // A tyre off the surface (unilateral, lifted) carries nothing.
         st.contacts.active[1] = false;
-        st.external_forces(&mut f);
+        st.external_forces(0, &mut f);
         close(
             "F, B lifted",
             &f,

@@ -49,5 +49,6 @@ mod system;
 
 pub use stepper::{CoupledStepper, StepView};
 pub use system::{
-    BridgeHistory, CarBlock, ContactSpec, CoupledSystem, Elimination, ModalBlock, MovingForce,
+    BridgeHistory, CarBlock, ContactSpec, CoupledSystem, CurveLoading, Elimination, ModalBlock,
+    MovingForce,
 };

@@ -177,7 +177,7 @@ impl<'a> CoupledStepper<'a> {
             }
             None => {
                 // Static equilibrium on a smooth rigid track:
-                // (K_k + Σ k_c g gᵀ) x = load + Σ P_c g_c.
+                // (K_k + Σ k_c g gᵀ) x = load + Σ P_c g_c (+ curve loads).
                 for (k, car) in self.sys.cars.iter().enumerate() {
                     let n = car.mass.nrows();
                     let mut kt = car.stiffness.clone();
@@ -188,6 +188,13 @@ impl<'a> CoupledStepper<'a> {
                         let g = dense_g(gd, gv, n);
                         kt += &g * g.transpose() * t.k;
                         f += g * t.preload;
+                    }
+                    // The quasi-static curving state where the car stands.
+                    if let Some(c) = &self.sys.curving {
+                        let (s, v) = (self.sys.position_m[0], self.sys.speed_mps[0]);
+                        for (_, offset, body) in c.bodies.iter().filter(|b| b.0 == k) {
+                            body.add_load(&c.curve.curve_at(s + offset), v, f.as_mut_slice());
+                        }
                     }
                     let xs = kt.lu().solve(&f).ok_or_else(|| {
                         SimError::Setup(format!(
@@ -203,7 +210,7 @@ impl<'a> CoupledStepper<'a> {
         self.contacts.update(&self.sys, 0);
         let ntot = nm + self.nv;
         let mut f = vec![0.0; ntot];
-        self.external_forces(&mut f);
+        self.external_forces(0, &mut f);
         let mut fint = vec![0.0; ntot];
         self.internal_forces(0, false, &mut fint);
         for i in 0..nm {
@@ -401,7 +408,7 @@ impl<'a> CoupledStepper<'a> {
             self.qdd.copy_from_slice(&h.qdd[n1 * nm..(n1 + 1) * nm]);
         }
         if self.alpha != 0.0 {
-            self.external_forces(&mut rhs);
+            self.external_forces(n1, &mut rhs);
             self.internal_forces(n1, false, &mut fint);
             for i in 0..ntot {
                 self.g_prev[i] = self.alpha * (fint[i] - rhs[i]);

@@ -7,6 +7,7 @@ use super::super::SimError;
 use super::super::scheme::Scheme;
 use crate::coupling::{SectionPoint, Surface, TrackModes};
 use crate::irregularity::TrackPath;
+use crate::vehicle::{CurveBody, TrackCurve};
 use nalgebra::{DMatrix, DVector};
 
 /// The bridge in modal coordinates.
@@ -68,6 +69,27 @@ pub struct MovingForce {
     pub force_n: f64,
 }
 
+/// The curve loads of the cars' bodies (centrifugal force and the cant's
+/// gravity component, [`crate::vehicle::CurveSample`]): evaluated at every
+/// step at each body's own track coordinate, train reference position plus
+/// `offset_m`, with the train speed of that step.
+#[derive(Clone)]
+pub struct CurveLoading<'a> {
+    /// Curvature and cant along the track.
+    pub curve: &'a dyn TrackCurve,
+    /// Every loaded body: (car index, position relative to the train
+    /// reference point along the track in m, the body).
+    pub bodies: Vec<(usize, f64, CurveBody)>,
+}
+
+impl std::fmt::Debug for CurveLoading<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CurveLoading")
+            .field("bodies", &self.bodies)
+            .finish_non_exhaustive()
+    }
+}
+
 /// Everything the stepper integrates.
 pub struct CoupledSystem<'a> {
     /// Bridge modes (may be empty: rigid track).
@@ -120,6 +142,9 @@ pub struct CoupledSystem<'a> {
     /// within each step. `false` (linear tyres that stay attached, as the
     /// seed papers' models) is the default.
     pub unilateral: bool,
+    /// Curve loads on the car bodies (`None`: a straight track, nothing is
+    /// added).
+    pub curving: Option<CurveLoading<'a>>,
 }
 
 /// How the coupled step system is solved; both are exact.
@@ -180,6 +205,7 @@ impl<'a> CoupledSystem<'a> {
             elimination: Elimination::Auto,
             patch_half_m: 0.0,
             unilateral: false,
+            curving: None,
         }
     }
 }
@@ -232,6 +258,14 @@ impl CoupledSystem<'_> {
             if nm > 0 && c.beam >= self.shapes.n_beams() {
                 return Err(SimError::Setup(format!(
                     "contact {i} refers to a missing beam"
+                )));
+            }
+        }
+        for (car, _, b) in self.curving.iter().flat_map(|c| &c.bodies) {
+            let n = self.cars.get(*car).map_or(0, |c| c.mass.nrows());
+            if [b.y_dof, b.z_dof].iter().flatten().any(|&d| d >= n) {
+                return Err(SimError::Setup(format!(
+                    "a curve-loaded body of car {car} refers to a missing car or DOF"
                 )));
             }
         }

@@ -1,0 +1,223 @@
+//! The vehicle in a curve (issue 12 item 3): centrifugal and cant loads on
+//! every body, the quasi-static curving state as the initial condition, and
+//! the geometry of a car on a curve, on a rigid track through the whole
+//! pipeline (case → prepared run → coupled stepper), each against a hand
+//! calculation or a conservation law.
+
+use monorail_vbi_core::case::Case;
+use monorail_vbi_core::case::vehicle::VehicleSpec;
+use monorail_vbi_core::coupling::{Smooth, TrackModes};
+use monorail_vbi_core::integrate::coupled::{CoupledStepper, CoupledSystem, ModalBlock};
+use monorail_vbi_core::simulate::prepare::Prepared;
+use monorail_vbi_core::simulate::run::{RunResult, run};
+use monorail_vbi_core::simulate::vehicles::{
+    BeamSection, curve_loading, curving_states, multibody, static_states,
+};
+use monorail_vbi_core::vehicle::{
+    CurveSample, GRAVITY_M_PER_S2, PassengerLoad, TrackCurve, Train, VehicleModel,
+};
+use monorail_vbi_verification::{assert_rel, case_path};
+
+const CAR_13: &str = "vehicles/seed003_single_axle_13dof.toml";
+const CAR_15: &str = "vehicles/seed001_double_axle_15dof.toml";
+
+/// A smooth rigid track of `length_m`, one car of `vehicle` at `speed_kmh`.
+fn rigid_case(vehicle: &str, speed_kmh: f64, length_m: f64, extra: &str) -> Case {
+    let text = format!(
+        r#"title = "car alone in a curve"
+[rigid_track]
+length_m = {length_m}
+[train]
+vehicle_file = "{}"
+speed_kmh = {speed_kmh}
+passenger_load = "standard"
+[irregularity]
+kind = "none"
+{extra}
+"#,
+        case_path(vehicle).display()
+    );
+    Case::from_toml_str(&text, "curve.toml", case_path("")).unwrap()
+}
+
+/// Runs `case` with the plan geometry `curve` (None: straight).
+fn run_in(case: &Case, curve: Option<Box<dyn TrackCurve + Send>>) -> (Prepared, RunResult) {
+    let mut p = Prepared::new(case).unwrap();
+    p.curve = curve;
+    let r = run(&p, None).unwrap();
+    (p, r)
+}
+
+/// Σ F·n_y and Σ F·n_z of a car's tyre forces at sample `i`, N.
+fn tyre_sums(model: &VehicleModel, forces: &[Vec<f64>], i: usize) -> (f64, f64) {
+    model
+        .tyres
+        .iter()
+        .zip(forces)
+        .fold((0.0, 0.0), |(y, z), (t, f)| {
+            (y + f[i] * t.normal[1], z + f[i] * t.normal[2])
+        })
+}
+
+fn constant(radius_m: f64, cant_rad: f64) -> Box<dyn TrackCurve + Send> {
+    Box::new(move |_s: f64| CurveSample {
+        curvature_1_per_m: 1.0 / radius_m,
+        cant_rad,
+    })
+}
+
+/// Issue 12 "done when": the quasi-static lateral tyre forces of a car
+/// running steadily in a canted curve (R = 300 m, φ = 0.05 rad, 70 km/h;
+/// and R = 100 m, φ = 0.1 rad at 45 km/h) sum to m(v²/R cos φ − g sin φ)
+/// with m the whole car (passengers included), and the normal ones to
+/// m(g cos φ + v²/R sin φ). Reference: the hand calculation of the
+/// centrifugal and gravity components in the canted frame; tolerance 1 %
+/// (the brief's), met to 1e-9 at every sample. The run starts in the curve,
+/// in the quasi-static curving state, so nothing moves: every DOF stays at
+/// its initial value to 1e-9 m.
+#[test]
+fn lateral_tyre_forces_of_a_car_running_in_a_canted_curve_balance_the_cant_deficiency() {
+    for (vehicle, radius, cant, kmh) in [(CAR_15, 300.0, 0.05, 70.0), (CAR_13, 100.0, 0.1, 45.0)] {
+        let case = rigid_case(vehicle, kmh, 60.0, "");
+        let (p, r) = run_in(&case, Some(constant(radius, cant)));
+        let model = &p.train.cars[0].model;
+        let m = model.total_mass_kg;
+        let v: f64 = kmh / 3.6;
+        let a_u = v * v / radius * cant.cos() - GRAVITY_M_PER_S2 * cant.sin();
+        let a_n = GRAVITY_M_PER_S2 * cant.cos() + v * v / radius * cant.sin();
+        assert!(a_u.abs() > 0.3, "a real cant deficiency: {a_u}");
+        let car = &r.cars[0];
+        for i in 0..car.tyre_force_n[0].len() {
+            let (fy, fz) = tyre_sums(model, &car.tyre_force_n, i);
+            assert_rel(&format!("{vehicle} ΣF_y at sample {i}"), fy, m * a_u, 1e-9);
+            assert_rel(&format!("{vehicle} ΣF_z at sample {i}"), fz, m * a_n, 1e-9);
+        }
+        for (name, x) in car.dof_names.iter().zip(&car.dof_disp) {
+            let drift = x.iter().map(|v| (v - x[0]).abs()).fold(0.0, f64::max);
+            assert!(drift < 1e-9, "{vehicle} {name} moves by {drift} m");
+        }
+        // Standing (v = 0) in the same curve: the cant's gravity alone.
+        let eq = model
+            .curving_equilibrium(&*constant(radius, cant), 0.0, 0.0)
+            .unwrap();
+        let forces: Vec<Vec<f64>> = eq.tyre_forces_n.iter().map(|f| vec![*f]).collect();
+        let (fy, fz) = tyre_sums(model, &forces, 0);
+        assert_rel(
+            "standing ΣF_y",
+            fy,
+            -m * GRAVITY_M_PER_S2 * cant.sin(),
+            1e-9,
+        );
+        assert_rel("standing ΣF_z", fz, m * GRAVITY_M_PER_S2 * cant.cos(), 1e-9);
+    }
+}
+
+/// Issue 12 "done when": zero cant deficiency (v²κ = g tan φ) gives no
+/// change of the mean lateral tyre forces against the straight track (each
+/// tyre, to 1e-6 of the guide-tyre preload), while the normal forces grow
+/// by 1/cos φ. Reference: a_u = 0 at the balance speed; the normal load
+/// g/cos φ.
+#[test]
+fn zero_cant_deficiency_leaves_the_lateral_tyre_forces_of_the_straight_track() {
+    let kmh = 60.0;
+    let v: f64 = kmh / 3.6;
+    let cant: f64 = 0.12;
+    let radius = v * v / (GRAVITY_M_PER_S2 * cant.tan());
+    let case = rigid_case(CAR_15, kmh, 60.0, "");
+    let (_, straight) = run_in(&case, None);
+    let (p, curved) = run_in(&case, Some(constant(radius, cant)));
+    let model = &p.train.cars[0].model;
+    let mean = |f: &[f64]| f.iter().sum::<f64>() / f.len() as f64;
+    let (s, c) = (&straight.cars[0], &curved.cars[0]);
+    for (j, t) in model.tyres.iter().enumerate() {
+        let (fs, fc) = (mean(&s.tyre_force_n[j]), mean(&c.tyre_force_n[j]));
+        if t.normal[2] == 0.0 {
+            assert!(
+                (fc - fs).abs() < 1e-6 * t.preload_n.max(1.0),
+                "{}: lateral tyre force {fc} N in the balanced curve, {fs} N straight",
+                t.name
+            );
+        } else {
+            assert_rel(
+                &format!("{} normal force", t.name),
+                fc,
+                fs / cant.cos(),
+                1e-9,
+            );
+        }
+    }
+}
+
+/// Issue 12 item 3, geometry: a car at rest (v = 0) on an uncanted curve
+/// (R = 100 m: the bogies' versine l²κ/2 = 0.115 m at l = 4.8 m, relative
+/// yaw lκ = 0.048 rad) has exactly its straight-track suspension and tyre
+/// forces: the geometric offsets between the bodies' own track frames do not
+/// load any spring. Reference: the straight-track equilibrium; tolerance
+/// 1e-9 relative to the largest force. Checked through the stepper (its own
+/// equilibrium, 50 steps standing) and the curving equilibrium.
+#[test]
+fn a_car_at_rest_on_an_uncanted_curve_keeps_its_straight_track_forces() {
+    let spec = VehicleSpec::from_file(case_path(CAR_15)).unwrap();
+    let model = VehicleModel::new(&spec.input().unwrap(), PassengerLoad::Standard).unwrap();
+    let curve = |s: f64| CurveSample {
+        // A curve starting under the car: bogies and body on different κ.
+        curvature_1_per_m: if s > -2.0 { 0.01 } else { 0.0 },
+        cant_rad: 0.0,
+    };
+    let straight = model.static_equilibrium().unwrap();
+    let curving = model.curving_equilibrium(&curve, 0.0, 0.0).unwrap();
+    let largest = straight
+        .tyre_forces_n
+        .iter()
+        .fold(0.0f64, |m, f| m.max(f.abs()));
+    for (a, b) in curving.tyre_forces_n.iter().zip(&straight.tyre_forces_n) {
+        assert!((a - b).abs() <= 1e-9 * largest, "tyre {a} vs {b}");
+    }
+    for e in &model.suspension {
+        let (a, b) = (e.extension(&curving.x), e.extension(&straight.x));
+        assert!(
+            (a - b).abs() * e.stiffness_n_per_m <= 1e-9 * largest,
+            "{}: {a} vs {b}",
+            e.name
+        );
+    }
+
+    // The stepper, standing at s = 0 for 50 steps with the curve loads on.
+    let train = Train::uniform(&model, 1, 0.0, 0.0);
+    let track = TrackModes::rigid(50.0).unwrap();
+    let section = BeamSection {
+        beam: 0,
+        running_surface_height_m: 0.0,
+        half_width_m: 0.425,
+    };
+    let front = 0.5 * model.length_m;
+    let forces = |curved: bool| {
+        let (cars, contacts, _) = multibody(&train, &section);
+        let mut sys = CoupledSystem::new(
+            ModalBlock {
+                omega: Vec::new(),
+                zeta: Vec::new(),
+            },
+            &track,
+            &Smooth,
+            vec![front; 51],
+            vec![0.0; 51],
+            1e-3,
+        );
+        sys.cars = cars;
+        sys.contacts = contacts;
+        sys.curving = curved.then(|| curve_loading(&train, &curve));
+        let mut st = CoupledStepper::new(sys).unwrap();
+        for _ in 0..50 {
+            st.step().unwrap();
+        }
+        st.view().contact_force_n.to_vec()
+    };
+    for (a, b) in forces(true).iter().zip(&forces(false)) {
+        assert!((a - b).abs() <= 1e-9 * largest, "stepper tyre {a} vs {b}");
+    }
+    // The run's initial state is the same equilibrium.
+    let x0 = curving_states(&train, &curve, front, 0.0).unwrap();
+    let xs = static_states(&train).unwrap();
+    assert!((&x0[0] - &xs[0]).amax() < 1e-12);
+}
