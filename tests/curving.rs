@@ -221,3 +221,145 @@ fn a_car_at_rest_on_an_uncanted_curve_keeps_its_straight_track_forces() {
     let xs = static_states(&train).unwrap();
     assert!((&x0[0] - &xs[0]).amax() < 1e-12);
 }
+
+/// Issue 12 "done when": a train entering a curve through a clothoid
+/// (40 m tangent, 40 m transition with the cant ramping to 0.1 rad, a 100 m
+/// arc of R = 100 m, at 45 km/h) has no force jump at the tangent points:
+/// the largest change of any tyre force in one step halves when the step
+/// halves (a jump would stay; ratio ≥ 1.8), so the forces are continuous with
+/// a bounded rate. In the arc, after the transient, the lateral tyre forces
+/// settle at the quasi-static m a_u (mean over the last 2 s of the arc,
+/// within 1 %).
+#[test]
+fn a_train_entering_a_curve_through_a_clothoid_has_no_force_jump() {
+    use monorail_vbi_core::alignment::Alignment;
+    let (kmh, radius, cant) = (45.0, 100.0, 0.1f64);
+    let curve = || -> Box<dyn TrackCurve + Send> {
+        Box::new(Alignment::curve(40.0, 40.0, 100.0, radius, cant).unwrap())
+    };
+    let largest_step = |dt: f64| {
+        let case = rigid_case(
+            CAR_13,
+            kmh,
+            150.0,
+            &format!("[solver]\ndt_s = {dt}\ntail_s = 0.0\n"),
+        );
+        let (p, r) = run_in(&case, Some(curve()));
+        let car = &r.cars[0];
+        let worst = car
+            .tyre_force_n
+            .iter()
+            .flat_map(|f| f.windows(2).map(|w| (w[1] - w[0]).abs()))
+            .fold(0.0, f64::max);
+        (p, r, worst)
+    };
+    let (p, r, coarse) = largest_step(2e-3);
+    let (_, _, fine) = largest_step(1e-3);
+    eprintln!("clothoid: largest tyre-force step {coarse:.1} N at 2 ms, {fine:.1} N at 1 ms");
+    assert!(
+        coarse / fine >= 1.8,
+        "largest tyre-force step {coarse} N at dt = 2 ms, {fine} N at 1 ms: not continuous"
+    );
+    // Steady in the arc (s = 80…180 m for the car centre): the last 2 s.
+    let model = &p.train.cars[0].model;
+    let v: f64 = kmh / 3.6;
+    let a_u = v * v / radius * cant.cos() - GRAVITY_M_PER_S2 * cant.sin();
+    let centre = |i: usize| r.position_m[i] - p.train.cars[0].offset_m;
+    let samples: Vec<usize> = (0..r.position_m.len())
+        .filter(|&i| centre(i) > 180.0 - 2.0 * v - 20.0 && centre(i) < 160.0)
+        .collect();
+    assert!(samples.len() > 100, "{} samples in the arc", samples.len());
+    let mean_fy = samples
+        .iter()
+        .map(|&i| tyre_sums(model, &r.cars[0].tyre_force_n, i).0)
+        .sum::<f64>()
+        / samples.len() as f64;
+    eprintln!(
+        "clothoid: mean ΣF_y in the arc {mean_fy:.1} N, m a_u = {:.1} N",
+        model.total_mass_kg * a_u
+    );
+    assert_rel(
+        "mean ΣF_y in the arc",
+        mean_fy,
+        model.total_mass_kg * a_u,
+        0.01,
+    );
+}
+
+/// Issue 12 "done when": the energy balance of an undamped car at constant
+/// speed still holds in a curve. At constant radius and cant every body's
+/// curve load is constant, so the centrifugal pseudo-force and the cant's
+/// gravity component are conservative: E = ½ẋᵀMẋ + ½xᵀK x − fᵀx with
+/// f = gravity + preloads + curve loads is constant (average-acceleration
+/// Newmark conserves it exactly for a linear system under constant loads).
+/// The car starts from its straight-track equilibrium, so it oscillates
+/// about the curving state. Reference: conservation; tolerance 1e-9 of the
+/// largest kinetic energy.
+#[test]
+fn energy_is_conserved_undamped_at_constant_speed_in_a_curve() {
+    use nalgebra::DVector;
+    let spec = VehicleSpec::from_file(case_path(CAR_13)).unwrap();
+    let mut input = spec.input().unwrap();
+    for t in &mut input.tyres {
+        t.damping_n_s_per_m = 0.0;
+    }
+    for c in &mut input.connections {
+        match &mut c.form {
+            monorail_vbi_core::vehicle::ConnectionForm::Bushing { damping, .. } => {
+                *damping = [0.0; 3]
+            }
+            monorail_vbi_core::vehicle::ConnectionForm::Axial { damping, .. } => *damping = 0.0,
+        }
+    }
+    let model = VehicleModel::new(&input, PassengerLoad::Standard).unwrap();
+    let (v, steps, dt) = (20.0, 3000, 1e-3);
+    let train = Train::uniform(&model, 1, 0.0, v);
+    let track = TrackModes::rigid(1000.0).unwrap();
+    let section = BeamSection {
+        beam: 0,
+        running_surface_height_m: 0.0,
+        half_width_m: 0.345,
+    };
+    let curve = constant(150.0, 0.05);
+    let (cars, contacts, _) = multibody(&train, &section);
+    let mut sys = CoupledSystem::new(
+        ModalBlock {
+            omega: Vec::new(),
+            zeta: Vec::new(),
+        },
+        &track,
+        &Smooth,
+        (0..=steps).map(|i| 100.0 + v * dt * i as f64).collect(),
+        vec![v; steps + 1],
+        dt,
+    );
+    sys.cars = cars;
+    sys.contacts = contacts;
+    sys.initial_cars = Some(static_states(&train).unwrap());
+    sys.curving = Some(curve_loading(&train, &*curve));
+    let k = model.rigid_track_stiffness();
+    let f = model.static_load() + model.curve_load(&*curve, 0.0, v);
+    let energy = |x: &[f64], xd: &[f64]| {
+        let (x, xd) = (
+            DVector::from_column_slice(x),
+            DVector::from_column_slice(xd),
+        );
+        let kin = 0.5 * xd.dot(&(&model.mass * &xd));
+        (kin + 0.5 * x.dot(&(&k * &x)) - f.dot(&x), kin)
+    };
+    let mut st = CoupledStepper::new(sys).unwrap();
+    let (e0, _) = energy(st.view().x, st.view().xd);
+    let (mut drift, mut kin_max) = (0.0f64, 0.0f64);
+    for _ in 0..steps {
+        st.step().unwrap();
+        let (e, kin) = energy(st.view().x, st.view().xd);
+        drift = drift.max((e - e0).abs());
+        kin_max = kin_max.max(kin);
+    }
+    eprintln!("energy: drift {drift:.3e} J, largest kinetic energy {kin_max:.3e} J");
+    assert!(kin_max > 1.0, "the car oscillates: {kin_max} J");
+    assert!(
+        drift <= 1e-9 * kin_max,
+        "energy drift {drift} J of {kin_max} J"
+    );
+}

@@ -104,6 +104,15 @@ impl<F: Fn(f64) -> CurveSample + Sync> TrackCurve for F {
     }
 }
 
+impl TrackCurve for crate::alignment::Alignment {
+    fn curve_at(&self, s_m: f64) -> CurveSample {
+        CurveSample {
+            curvature_1_per_m: self.curvature_1_per_m(s_m),
+            cant_rad: self.cant_rad(s_m),
+        }
+    }
+}
+
 /// What the curve loads of one body need: where its centre of gravity is
 /// along the car and which of its DOFs take the lateral and normal loads.
 #[derive(Debug, Clone, Copy, PartialEq)]
