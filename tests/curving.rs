@@ -363,3 +363,70 @@ fn energy_is_conserved_undamped_at_constant_speed_in_a_curve() {
         "energy drift {drift} J of {kin_max} J"
     );
 }
+
+/// The curve indices of `summary.json` (docs/outputs.md): in a steady
+/// canted curve the car's largest unbalanced lateral acceleration is the
+/// hand value v²/R cos φ − g sin φ (1e-12), the dynamic guide-tyre force
+/// and overturning coefficient equal their quasi-static values (nothing
+/// moves: 1e-9), D is the running tyres' side-load imbalance of the
+/// recorded forces, and the default limits carry their sources; a
+/// straight run writes no `curving` key.
+#[test]
+fn curve_indices_report_the_cant_deficiency_and_the_guide_tyre_forces() {
+    use monorail_vbi_core::simulate::summary::summarize;
+    use monorail_vbi_core::vehicle::TyreKind;
+    let (kmh, radius, cant) = (70.0, 300.0, 0.05f64);
+    let case = rigid_case(CAR_15, kmh, 60.0, "");
+    let (p, r) = run_in(&case, Some(constant(radius, cant)));
+    let summary = summarize(&p, &r);
+    let c = summary.cars[0].curving.as_ref().expect("curve indices");
+    let v: f64 = kmh / 3.6;
+    let a_u = v * v / radius * cant.cos() - GRAVITY_M_PER_S2 * cant.sin();
+    assert_rel(
+        "a_u",
+        c.unbalanced_lateral_acceleration_max_abs_mps2.value,
+        a_u,
+        1e-12,
+    );
+    assert_eq!(
+        c.unbalanced_lateral_acceleration_max_abs_mps2.limit,
+        Some(0.65)
+    );
+    let (qs, dy) = (
+        c.guide_tyre_force_quasi_static_max_n.unwrap(),
+        c.guide_tyre_force_dynamic_max_n.unwrap(),
+    );
+    assert_rel("guide force", dy, qs, 1e-9);
+    // The hand check of D on the last sample's recorded forces.
+    let model = &p.train.cars[0].model;
+    let car = &r.cars[0];
+    let last = car.tyre_force_n[0].len() - 1;
+    let (mut left, mut right) = (0.0, 0.0);
+    for (t, f) in model.tyres.iter().zip(&car.tyre_force_n) {
+        if t.kind == TyreKind::Running {
+            if t.contact_m[1] > 0.0 {
+                left += f[last];
+            } else {
+                right += f[last];
+            }
+        }
+    }
+    let d = c.overturning_coefficient_max.as_ref().unwrap();
+    assert_rel("D", d.value, (left - right).abs() / (left + right), 1e-9);
+    assert!(
+        d.value > 0.01,
+        "the outer side carries more: D = {}",
+        d.value
+    );
+    assert_eq!(d.limit, Some(0.8));
+    assert!(d.limit_source.as_deref().unwrap().contains("GB 5599-85"));
+    assert_rel(
+        "D quasi-static",
+        c.overturning_coefficient_quasi_static_max.unwrap(),
+        d.value,
+        1e-9,
+    );
+    let (ps, rs) = run_in(&case, None);
+    let json = serde_json::to_value(summarize(&ps, &rs)).unwrap();
+    assert!(json["cars"][0].get("curving").is_none());
+}

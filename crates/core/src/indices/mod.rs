@@ -31,6 +31,7 @@
 
 pub mod bridge;
 pub mod comfort;
+pub mod curving;
 pub mod filter;
 pub mod iso2631;
 pub mod limits;

@@ -9,6 +9,7 @@ use super::run::RunResult;
 use super::statics::JointStep;
 use crate::case::output::CarWindowKind;
 use crate::case::vehicle::TyreKind;
+use crate::indices::curving::CurveIndex;
 use crate::indices::limits::{IndexKind, IndexValue};
 use crate::indices::{self, Direction, Weighting};
 use serde::Serialize;
@@ -125,6 +126,29 @@ pub struct CarSummary {
     pub lift_off_longest_s: Option<f64>,
     /// First time any tyre lost contact, s (run time).
     pub lift_off_first_t_s: Option<f64>,
+    /// The curve indices (multibody cars on a curved alignment; absent on a
+    /// straight track).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub curving: Option<CarCurving>,
+}
+
+/// The indices of a car in a curve, over its window (docs/outputs.md).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CarCurving {
+    /// max |a_u| = |v²κ cos φ − g sin φ| at the car body's own track
+    /// coordinate and the recorded speed, m/s² (cant deficiency).
+    pub unbalanced_lateral_acceleration_max_abs_mps2: CurveIndex,
+    /// Largest guide-tyre force of the quasi-static curving state (the car
+    /// standing at each recorded position with the curve loads of its
+    /// speed), N.
+    pub guide_tyre_force_quasi_static_max_n: Option<f64>,
+    /// Largest guide-tyre force of the run, N.
+    pub guide_tyre_force_dynamic_max_n: Option<f64>,
+    /// max D = |P_left − P_right| / (P_left + P_right) of the running tyres'
+    /// summed side loads in the run (GB 5599-85 overturning coefficient).
+    pub overturning_coefficient_max: Option<CurveIndex>,
+    /// The same in the quasi-static curving state.
+    pub overturning_coefficient_quasi_static_max: Option<f64>,
 }
 
 /// The wheel-load reduction rate of one running-tyre pair.
@@ -147,6 +171,130 @@ pub struct BodyPointSummary {
     pub acc_vertical_max_abs_mps2: f64,
     /// max |lateral acceleration|, m/s².
     pub acc_lateral_max_abs_mps2: Option<f64>,
+}
+
+/// The curve indices of car `k` over its window `win` (module docs of
+/// [`crate::indices::curving`]); `None` without samples or if the car has no
+/// curving equilibrium.
+fn car_curving(
+    p: &Prepared,
+    r: &RunResult,
+    k: usize,
+    s: &super::record::CarSeries,
+    win: &CarWindow,
+    curve: &dyn crate::vehicle::TrackCurve,
+    warnings: &mut Vec<String>,
+) -> Option<CarCurving> {
+    use crate::indices::curving::{
+        OVERTURNING_COEFFICIENT_LIMIT, UNBALANCED_LATERAL_ACCELERATION_LIMIT_MPS2,
+        overturning_coefficient,
+    };
+    let car = &p.train.cars[k];
+    let m = &car.model;
+    let map = m.curving_tyre_forces().ok()?;
+    let body_x = m.bodies[m.car_body].cg_m[0];
+    // Recorded series of each model tyre (by name).
+    let series: Vec<Option<&Vec<f64>>> = m
+        .tyres
+        .iter()
+        .map(|t| {
+            s.tyre_names
+                .iter()
+                .position(|n| *n == t.name)
+                .map(|i| &s.tyre_force_n[i])
+        })
+        .collect();
+    let side = |forces: &mut dyn Iterator<Item = (usize, f64)>| {
+        let (mut l, mut rt) = (0.0, 0.0);
+        for (j, f) in forces {
+            let t = &m.tyres[j];
+            if t.kind == TyreKind::Running {
+                if t.contact_m[1] > 0.0 {
+                    l += f;
+                } else if t.contact_m[1] < 0.0 {
+                    rt += f;
+                }
+            }
+        }
+        overturning_coefficient(l, rt)
+    };
+    let mut buf = vec![0.0; m.tyres.len()];
+    let (mut a_u, mut qs_guide, mut dyn_guide) = (None::<f64>, None::<f64>, None::<f64>);
+    let (mut d_dyn, mut d_qs) = (None::<f64>, None::<f64>);
+    let up = |acc: &mut Option<f64>, v: f64| *acc = Some(acc.map_or(v, |a| a.max(v)));
+    for i in win.samples.clone() {
+        let (front, v) = (r.position_m[i], r.speed_mps[i]);
+        let centre = front - car.offset_m;
+        up(
+            &mut a_u,
+            curve
+                .curve_at(centre + body_x)
+                .unbalanced_lateral_m_per_s2(v)
+                .abs(),
+        );
+        map.at(curve, centre, v, &mut buf);
+        for (j, t) in m.tyres.iter().enumerate() {
+            if t.kind == TyreKind::Guide {
+                up(&mut qs_guide, buf[j]);
+                if let Some(f) = series[j] {
+                    up(&mut dyn_guide, f[i]);
+                }
+            }
+        }
+        if let Some(d) = side(&mut buf.iter().copied().enumerate()) {
+            up(&mut d_qs, d);
+        }
+        let recorded = &mut series
+            .iter()
+            .enumerate()
+            .filter_map(|(j, f)| f.map(|f| (j, f[i])));
+        if let Some(d) = side(recorded) {
+            up(&mut d_dyn, d);
+        }
+    }
+    let lim = &p.case.spec().limits;
+    let a_u = CurveIndex::judged(
+        a_u?,
+        Some(lim.curve_limit(
+            lim.unbalanced_lateral_acceleration_mps2,
+            "unbalanced_lateral_acceleration_mps2",
+            UNBALANCED_LATERAL_ACCELERATION_LIMIT_MPS2,
+        )),
+    );
+    let d = d_dyn.map(|d| {
+        CurveIndex::judged(
+            d,
+            Some(lim.curve_limit(
+                lim.overturning_coefficient,
+                "overturning_coefficient",
+                OVERTURNING_COEFFICIENT_LIMIT,
+            )),
+        )
+    });
+    let name = &s.name;
+    if a_u.pass == Some(false) {
+        warnings.push(format!(
+            "{name}: unbalanced lateral acceleration {:.3} m/s² exceeds its limit {:.3} m/s² ({})",
+            a_u.value,
+            a_u.limit.unwrap_or(f64::NAN),
+            a_u.limit_source.as_deref().unwrap_or("")
+        ));
+    }
+    if let Some(d) = d.as_ref().filter(|d| d.pass == Some(false)) {
+        warnings.push(format!(
+            "{name}: overturning coefficient {:.3} exceeds its limit {:.3} ({})",
+            d.value,
+            d.limit.unwrap_or(f64::NAN),
+            d.limit_source.as_deref().unwrap_or("")
+        ));
+    }
+    Some(CarCurving {
+        unbalanced_lateral_acceleration_max_abs_mps2: a_u,
+        guide_tyre_force_quasi_static_max_n: qs_guide,
+        guide_tyre_force_dynamic_max_n: dyn_guide,
+        overturning_coefficient_max: d,
+        overturning_coefficient_quasi_static_max: d_qs,
+    })
 }
 
 /// The rule of the car-index window (`output.car_window`).
@@ -414,6 +562,7 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
                 lift_off_tyres: Vec::new(),
                 lift_off_longest_s: None,
                 lift_off_first_t_s: None,
+                curving: None,
             });
             continue;
         };
@@ -534,6 +683,10 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
             }
         }
         let has_tyres = fmin.is_finite();
+        let curving = match p.curve.as_deref() {
+            Some(curve) if lat => car_curving(p, r, k, s, &win, curve, &mut warnings),
+            _ => None,
+        };
         let cs = CarSummary {
             car: name.clone(),
             window: win.summary(&r.time_s),
@@ -565,6 +718,7 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
             lift_off_tyres,
             lift_off_longest_s: longest,
             lift_off_first_t_s: first_t,
+            curving,
         };
         let c = format!("{name}.centre");
         if let Some(v) = cs.body_acc_vertical_max_abs_mps2 {
