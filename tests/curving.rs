@@ -223,8 +223,8 @@ fn a_car_at_rest_on_an_uncanted_curve_keeps_its_straight_track_forces() {
 }
 
 /// Issue 12 "done when": a train entering a curve through a clothoid
-/// (40 m tangent, 40 m transition with the cant ramping to 0.1 rad, a 100 m
-/// arc of R = 100 m, at 45 km/h) has no force jump at the tangent points:
+/// (40 m tangent, 40 m transition with the cant ramping to 5°, a 100 m
+/// arc of R = 100 m, at 45 km/h; `[rigid_track.curve]`) has no force jump at the tangent points:
 /// the largest change of any tyre force in one step halves when the step
 /// halves (a jump would stay; ratio ≥ 1.8), so the forces are continuous with
 /// a bounded rate. In the arc, after the transient, the lateral tyre forces
@@ -232,19 +232,22 @@ fn a_car_at_rest_on_an_uncanted_curve_keeps_its_straight_track_forces() {
 /// within 1 %).
 #[test]
 fn a_train_entering_a_curve_through_a_clothoid_has_no_force_jump() {
-    use monorail_vbi_core::alignment::Alignment;
-    let (kmh, radius, cant) = (45.0, 100.0, 0.1f64);
-    let curve = || -> Box<dyn TrackCurve + Send> {
-        Box::new(Alignment::curve(40.0, 40.0, 100.0, radius, cant).unwrap())
-    };
+    let (kmh, radius, cant_deg) = (45.0, 100.0, 5.0f64);
+    let cant = cant_deg.to_radians();
     let largest_step = |dt: f64| {
+        // The curve from the case keys: [rigid_track.curve].
         let case = rigid_case(
             CAR_13,
             kmh,
             150.0,
-            &format!("[solver]\ndt_s = {dt}\ntail_s = 0.0\n"),
+            &format!(
+                "[solver]\ndt_s = {dt}\ntail_s = 0.0\n[rigid_track.curve]\nradius_m = {radius}\n\
+                 start_m = 40.0\ntransition_m = 40.0\narc_m = 100.0\ncant_deg = {cant_deg}\n"
+            ),
         );
-        let (p, r) = run_in(&case, Some(curve()));
+        let p = Prepared::new(&case).unwrap();
+        assert!(p.curve.is_some(), "the case's curve");
+        let r = run(&p, None).unwrap();
         let car = &r.cars[0];
         let worst = car
             .tyre_force_n
@@ -429,4 +432,32 @@ fn curve_indices_report_the_cant_deficiency_and_the_guide_tyre_forces() {
     let (ps, rs) = run_in(&case, None);
     let json = serde_json::to_value(summarize(&ps, &rs)).unwrap();
     assert!(json["cars"][0].get("curving").is_none());
+}
+
+/// A bad curve on a rigid track is an input error naming the key and the
+/// bound (case/bounds.rs: |R| ≥ 10 m, |cant| ≤ 15°).
+#[test]
+fn a_bad_rigid_track_curve_is_an_error_naming_the_key() {
+    for (keys, key) in [
+        ("radius_m = 5.0", "rigid_track.curve.radius_m"),
+        (
+            "radius_m = 100.0\ncant_deg = 30.0",
+            "rigid_track.curve.cant_deg",
+        ),
+        (
+            "radius_m = 100.0\ntransition_m = 40.0",
+            "rigid_track.curve.transition_m",
+        ),
+    ] {
+        let text = format!(
+            "title = \"bad\"\n[rigid_track]\nlength_m = 60.0\n[rigid_track.curve]\n{keys}\n[train]\nvehicle_file = \"{}\"\nspeed_kmh = 40.0\n",
+            case_path(CAR_13).display()
+        );
+        let err = match Case::from_toml_str(&text, "bad.toml", case_path("")) {
+            Ok(case) => Prepared::new(&case).err().map(|e| e.to_string()),
+            Err(e) => Some(e.to_string()),
+        }
+        .expect("an error");
+        assert!(err.contains(key), "{keys}: {err}");
+    }
 }

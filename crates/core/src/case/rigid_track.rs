@@ -15,6 +15,11 @@ pub struct RigidTrackSpec {
     /// `solver.approach_m` before it and ends `solver.tail_s` after the
     /// last tyre has passed its end, on the same rigid track.
     pub length_m: f64,
+    /// A plan curve of the track (`[rigid_track.curve]`, the keys of
+    /// `[bridge.curve]`, stations from x = 0; absent = straight): the cars
+    /// carry its centrifugal and cant loads.
+    #[serde(default)]
+    pub curve: Option<super::bridge::spec::CurveSpec>,
 }
 
 impl RigidTrackSpec {
@@ -25,6 +30,22 @@ impl RigidTrackSpec {
             self.length_m,
             super::bounds::MAX_TRACK_LENGTH_M,
             "a length in metres",
-        )
+        )?;
+        if let Some(c) = &self.curve {
+            super::bridge::validate_curve(v, c, &format!("{path}.curve"), self.length_m, None)?;
+        }
+        Ok(())
+    }
+
+    /// The alignment of `[rigid_track.curve]` (validated before), `None`
+    /// without one.
+    pub fn alignment(
+        &self,
+        v: &Validator<'_>,
+    ) -> Result<Option<crate::alignment::Alignment>, CaseError> {
+        self.curve
+            .as_ref()
+            .map(|c| super::bridge::curve_alignment(c, self.length_m, v, "rigid_track.curve"))
+            .transpose()
     }
 }

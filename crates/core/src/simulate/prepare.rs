@@ -260,6 +260,21 @@ impl Prepared {
                 ),
             )
         })?;
+        // The plan curve the train's beam follows (its own alignment: the
+        // track coordinate is the arc length along it), or the rigid
+        // track's.
+        let curve: Option<Box<dyn TrackCurve + Send>> = match (&bridge, &spec.rigid_track) {
+            (Some(b), _) => b
+                .track_beams
+                .get(beam)
+                .and_then(|g| g.alignment.clone())
+                .filter(|a| !a.is_straight())
+                .map(|a| Box::new(a) as Box<dyn TrackCurve + Send>),
+            (None, Some(r)) => r
+                .alignment(&v)?
+                .map(|a| Box::new(a) as Box<dyn TrackCurve + Send>),
+            (None, None) => None,
+        };
         let section = BeamSection {
             beam,
             running_surface_height_m,
@@ -412,7 +427,7 @@ impl Prepared {
             bridge_x_m,
             modelled_x_m,
             judged_spans,
-            curve: None,
+            curve,
             warnings,
         })
     }

@@ -11,10 +11,12 @@ mod resolve;
 pub mod spec;
 mod validate;
 
+pub(crate) use resolve::curve_alignment;
 pub use resolve::{explain, resolve};
 pub use spec::{
     ApproachSpec, BearingSpec, BracingSpec, BridgeSpec, CrossBeamSpec, DiaphragmSpec, PiersSpec,
 };
+pub(crate) use validate::curve as validate_curve;
 pub use validate::validate;
 
 /// A minimal valid bridge (one 22 m box beam on rigid bearings) as TOML,

@@ -207,21 +207,24 @@ pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseEr
         bracing,
         expansion_joints: b.expansion_joints,
         alignment: match &b.curve {
-            Some(c) => Some(curve_alignment(c, b, v)?),
+            Some(c) => Some(curve_alignment(c, b.total_length_m(), v, "bridge.curve")?),
             None => None,
         },
     })
 }
 
-/// The centre-line alignment of `[bridge.curve]` (validated before).
-fn curve_alignment(
+/// The centre-line alignment of a curve table (`[bridge.curve]`,
+/// `[rigid_track.curve]`, at `path`; validated before) whose default arc
+/// fills the judged length `judged_m`.
+pub(crate) fn curve_alignment(
     c: &crate::case::bridge::spec::CurveSpec,
-    b: &crate::case::bridge::spec::BridgeSpec,
+    judged_m: f64,
     v: &Validator<'_>,
+    path: &str,
 ) -> Result<Alignment, CaseError> {
     let arc = c
         .arc_m
-        .unwrap_or(b.total_length_m() - c.start_m - 2.0 * c.transition_m);
+        .unwrap_or(judged_m - c.start_m - 2.0 * c.transition_m);
     Alignment::curve(
         c.start_m,
         c.transition_m,
@@ -229,7 +232,7 @@ fn curve_alignment(
         c.radius_m,
         c.cant_deg.to_radians(),
     )
-    .map_err(|e| v.error("bridge.curve", "[…]", e.to_string()))
+    .map_err(|e| v.error(path, "[…]", e.to_string()))
 }
 
 fn bearings(b: &BearingSpec, offset_below_axis_m: f64) -> Bearings {

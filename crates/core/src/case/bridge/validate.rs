@@ -5,7 +5,7 @@ use crate::case::bounds::{
     MAX_CANT_DEG, MAX_PIER_HEIGHT_M, MAX_SPAN_M, MAX_STRUCTURE_M, MAX_TRACK_LENGTH_M,
     MIN_CURVE_RADIUS_M,
 };
-use crate::case::bridge::spec::{BridgeSpec, CurveSpec};
+use crate::case::bridge::spec::CurveSpec;
 use crate::case::{CaseError, CaseSpec, Validator, sections};
 use crate::fe::{Continuity, MAX_NODES, Restraint, SupportKind};
 
@@ -249,7 +249,7 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
         }
     }
     if let Some(c) = &b.curve {
-        curve(v, c, b)?;
+        curve(v, c, "bridge.curve", b.total_length_m(), b.beam_spacing_m)?;
     }
     if let Some(br) = &b.bracing {
         v.check(
@@ -319,8 +319,15 @@ fn span_list(
 /// Checks `[bridge.curve]`: radius, cant and lengths within their bounds,
 /// an arc left after the tangent and both transitions, beams inside the
 /// radius.
-fn curve(v: &Validator<'_>, c: &CurveSpec, b: &BridgeSpec) -> Result<(), CaseError> {
-    let p = "bridge.curve";
+/// `judged_m` is the judged length the default arc fills (the judged
+/// bridge, or the rigid track section).
+pub(crate) fn curve(
+    v: &Validator<'_>,
+    c: &CurveSpec,
+    p: &str,
+    judged_m: f64,
+    beam_spacing_m: Option<f64>,
+) -> Result<(), CaseError> {
     v.check(
         c.radius_m.is_finite() && c.radius_m.abs() >= MIN_CURVE_RADIUS_M,
         &format!("{p}.radius_m"),
@@ -345,7 +352,7 @@ fn curve(v: &Validator<'_>, c: &CurveSpec, b: &BridgeSpec) -> Result<(), CaseErr
     v.non_negative_at_most(&format!("{p}.start_m"), c.start_m, MAX_TRACK_LENGTH_M, len)?;
     let arc = c
         .arc_m
-        .unwrap_or(b.total_length_m() - c.start_m - 2.0 * c.transition_m);
+        .unwrap_or(judged_m - c.start_m - 2.0 * c.transition_m);
     match c.arc_m {
         Some(a) => v.positive_at_most(&format!("{p}.arc_m"), a, MAX_TRACK_LENGTH_M, len)?,
         None => v.check(
@@ -353,12 +360,11 @@ fn curve(v: &Validator<'_>, c: &CurveSpec, b: &BridgeSpec) -> Result<(), CaseErr
             &format!("{p}.transition_m"),
             crate::case::bounds::number(c.transition_m),
             format!(
-                "start_m + 2 × transition_m must be shorter than the judged bridge ({} m) to leave an arc; or give arc_m",
-                b.total_length_m()
+                "start_m + 2 × transition_m must be shorter than the judged length ({judged_m} m) to leave an arc; or give arc_m"
             ),
         )?,
     }
-    if let Some(s) = b.beam_spacing_m {
+    if let Some(s) = beam_spacing_m {
         v.check(
             s / 2.0 < c.radius_m.abs(),
             &format!("{p}.radius_m"),
