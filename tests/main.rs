@@ -14,6 +14,7 @@ mod coupled_analytic;
 mod coupled_cases;
 mod coupling_joints;
 mod curved_beams;
+mod curving;
 mod envelope;
 mod fe_closed_forms;
 mod fe_convergence;

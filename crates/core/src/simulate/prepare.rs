@@ -16,7 +16,7 @@ use crate::coupling::track::SpanNodes;
 use crate::fe::{BridgeModel, FeError};
 use crate::irregularity::{self, ProfileSet};
 use crate::modal::ModalBasis;
-use crate::vehicle::Train;
+use crate::vehicle::{TrackCurve, Train};
 
 /// The prepared case.
 pub struct Prepared {
@@ -50,6 +50,9 @@ pub struct Prepared {
     /// The judged spans as indices of the track tables (approach spans
     /// before them).
     pub judged_spans: std::ops::Range<usize>,
+    /// Curvature and cant along the track the train runs on (`None`: a
+    /// straight track, no curve loads).
+    pub curve: Option<Box<dyn TrackCurve + Send>>,
     /// Notes for the user (soft events).
     pub warnings: Vec<String>,
 }
@@ -257,6 +260,21 @@ impl Prepared {
                 ),
             )
         })?;
+        // The plan curve the train's beam follows (its own alignment: the
+        // track coordinate is the arc length along it), or the rigid
+        // track's.
+        let curve: Option<Box<dyn TrackCurve + Send>> = match (&bridge, &spec.rigid_track) {
+            (Some(b), _) => b
+                .track_beams
+                .get(beam)
+                .and_then(|g| g.alignment.clone())
+                .filter(|a| !a.is_straight())
+                .map(|a| Box::new(a) as Box<dyn TrackCurve + Send>),
+            (None, Some(r)) => r
+                .alignment(&v)?
+                .map(|a| Box::new(a) as Box<dyn TrackCurve + Send>),
+            (None, None) => None,
+        };
         let section = BeamSection {
             beam,
             running_surface_height_m,
@@ -409,6 +427,7 @@ impl Prepared {
             bridge_x_m,
             modelled_x_m,
             judged_spans,
+            curve,
             warnings,
         })
     }
