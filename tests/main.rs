@@ -24,6 +24,7 @@ mod irregularity;
 mod mcap_samples;
 mod modal_shipped_cases;
 mod rigid_track_runs;
+mod run_log_topics;
 mod shipped_roughness;
 mod shipped_statics;
 mod study_grids;

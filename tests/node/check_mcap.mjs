@@ -5,7 +5,11 @@
 // statistics, every message JSON valid against its channel's schema (ajv),
 // every foxglove.* message also valid against the *official* JSON Schema from
 // @foxglove/schemas, log times non-decreasing per channel in file order
-// (McapStreamReader), and the case metadata and attachment.
+// (McapStreamReader), and the case metadata and attachment. A real run's log
+// (run-*.mcap with a /scene) must also hold the topics Foxglove panels use:
+// /train, /tf (foxglove.FrameTransforms, one frame per car box of /scene),
+// /log (foxglove.Log), bending rotation on every bridge point, and the
+// `indices` metadata.
 //
 // Usage: node check_mcap.mjs [DIR]   (DIR defaults to $MONORAIL_MCAP_SAMPLES,
 // then <repo>/target/mcap-samples). scripts/test.sh runs it after cargo test.
@@ -50,6 +54,7 @@ const ajvOurs = new Ajv({ allErrors: true, strict: true });
 const ajvOfficial = new Ajv({ allErrors: true, strict: false });
 const officialValidators = new Map();
 let foxgloveMessages = 0;
+let realRuns = 0;
 
 function officialValidator(name) {
   if (!officialValidators.has(name)) {
@@ -88,6 +93,7 @@ async function checkIndexed(readable) {
   }
 
   const counts = new Map();
+  const topics = new Map();
   for await (const msg of reader.readMessages({ validateCrcs: true })) {
     const channel = reader.channelsById.get(msg.channelId);
     assert.ok(channel, `message on unknown channel ${msg.channelId}`);
@@ -105,6 +111,9 @@ async function checkIndexed(readable) {
       foxgloveMessages += 1;
     }
     counts.set(msg.channelId, (counts.get(msg.channelId) ?? 0n) + 1n);
+    if (!topics.has(channel.topic)) {
+      topics.set(channel.topic, { schema: v.name, first: data });
+    }
   }
   const expected = new Map([...stats.channelMessageCounts].map(([k, n]) => [k, BigInt(n)]));
   assert.deepEqual(counts, expected, "message counts differ from the statistics");
@@ -124,7 +133,37 @@ async function checkIndexed(readable) {
   const toml = attachments.filter((a) => a.name === "case.toml");
   assert.equal(toml.length, 1, "no case.toml attachment");
   assert.equal(toml[0].mediaType, "application/toml");
-  return total;
+  return { total, topics, metadata };
+}
+
+// The topics of a full log of a real run (tests/run_log_topics.rs writes
+// run-chongqing.mcap).
+function checkRunTopics({ topics, metadata }) {
+  const train = topics.get("/train");
+  assert.ok(train, "no /train topic");
+  assert.equal(typeof train.first.position_m, "number");
+  assert.equal(typeof train.first.speed_mps, "number");
+  const tf = topics.get("/tf");
+  assert.ok(tf, "no /tf topic");
+  assert.equal(tf.schema, "foxglove.FrameTransforms");
+  const cars = topics.get("/scene").first.entities.filter((e) => e.id.startsWith("car/"));
+  assert.deepEqual(
+    tf.first.transforms.map((t) => t.child_frame_id),
+    cars.map((e) => e.id.slice("car/".length)),
+    "one frame per car box",
+  );
+  assert.ok(tf.first.transforms.every((t) => t.parent_frame_id === "world"));
+  const ids = topics.get("/scene").first.entities.map((e) => e.id);
+  assert.ok(ids.includes("piers") && ids.includes("ground"), `scene entities ${ids}`);
+  const log = topics.get("/log");
+  assert.ok(log, "no /log topic (the run has warnings)");
+  assert.equal(log.schema, "foxglove.Log");
+  const points = [...topics.keys()].filter((t) => t.startsWith("/bridge/"));
+  assert.ok(points.length > 0, "no bridge points");
+  for (const p of points) {
+    assert.equal(typeof topics.get(p).first.rotation_rad, "number", `${p}.rotation_rad`);
+  }
+  assert.ok(metadata.get("indices")?.has("n_fail"), "no 'indices' metadata");
 }
 
 // File order, as a streaming consumer sees it: log times per channel.
@@ -166,12 +205,20 @@ for (const file of files) {
       await handle.close();
     }
     const streamed = await checkStreamed(await readFile(file));
-    assert.equal(streamed, indexed, "streamed and indexed message counts differ");
+    assert.equal(streamed, indexed.total, "streamed and indexed message counts differ");
+    if (path.basename(file).startsWith("run-") && indexed.topics.has("/scene")) {
+      checkRunTopics(indexed);
+      realRuns += 1;
+    }
   });
 }
 
 test("foxglove.* messages were validated against the official schemas", { skip: files.length === 0 }, () => {
   assert.ok(foxgloveMessages > 0, "no foxglove.* message in any sample");
+});
+
+test("a real run's full log was checked for its topics", { skip: files.length === 0 }, () => {
+  assert.ok(realRuns > 0, "no run-*.mcap with a /scene in the samples (tests/run_log_topics.rs writes one)");
 });
 
 // The checker itself must be able to fail: small files written here with
@@ -255,4 +302,9 @@ test("self-test: time going back on a channel fails", async () => {
 
 test("self-test: a file without the case metadata fails", async () => {
   await assert.rejects(checkBuffer(await buildFile({ metadata: false })), /'case' metadata/);
+});
+
+test("self-test: a log without the run's topics fails the run check", async () => {
+  const checked = await checkIndexed(await buildFile());
+  assert.throws(() => checkRunTopics(checked), /no \/train topic/);
 });

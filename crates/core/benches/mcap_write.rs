@@ -61,8 +61,8 @@ fn one_flat_channel(c: &mut Criterion) {
             for i in 0..n {
                 let x = i as f64 * 1e-3;
                 let s = BridgePointSample {
-                    uz_m: -2e-3 * x.sin(),
-                    az_m_per_s2: 0.3 * x.cos(),
+                    disp_vertical_m: -2e-3 * x.sin(),
+                    acc_vertical_mps2: 0.3 * x.cos(),
                     ..Default::default()
                 };
                 log.write_values(&ch, i * 1_000_000, &s.values()).unwrap();

@@ -127,19 +127,22 @@ fn bridge_sample(p: usize, t: f64, cars: usize) -> BridgePointSample {
     let (beam, _, x) = POINTS[p];
     let h = 1e-4;
     let w = |t: f64| deflection(beam, x, t, cars);
+    let w_at = |xx: f64| deflection(beam, xx, t, cars);
     let (wm, w0, wp) = (w(t - h), w(t), w(t + h));
     let torsion = |t: f64| 1.5e-4 * (2.0 * PI * 5.1 * t).sin() * (PI * x / SPAN_M).sin();
     let (rm, r0, rp) = (torsion(t - h), torsion(t), torsion(t + h));
     BridgePointSample {
-        uy_m: 0.08 * w0,
-        uz_m: w0,
-        rx_rad: r0,
-        vy_m_per_s: 0.08 * (wp - wm) / (2.0 * h),
-        vz_m_per_s: (wp - wm) / (2.0 * h),
-        wx_rad_per_s: (rp - rm) / (2.0 * h),
-        ay_m_per_s2: 0.08 * (wp - 2.0 * w0 + wm) / (h * h),
-        az_m_per_s2: (wp - 2.0 * w0 + wm) / (h * h),
-        alphax_rad_per_s2: (rp - 2.0 * r0 + rm) / (h * h),
+        disp_lateral_m: 0.08 * w0,
+        disp_vertical_m: w0,
+        torsion_rad: r0,
+        // Bending rotation dw/dx of the example's influence-line response.
+        rotation_rad: (w_at(x + h) - w_at(x - h)) / (2.0 * h),
+        vel_lateral_mps: 0.08 * (wp - wm) / (2.0 * h),
+        vel_vertical_mps: (wp - wm) / (2.0 * h),
+        vel_torsion_radps: (rp - rm) / (2.0 * h),
+        acc_lateral_mps2: 0.08 * (wp - 2.0 * w0 + wm) / (h * h),
+        acc_vertical_mps2: (wp - 2.0 * w0 + wm) / (h * h),
+        acc_torsion_radps2: (rp - 2.0 * r0 + rm) / (h * h),
     }
 }
 
@@ -231,7 +234,7 @@ pub fn write_example(
             })
         })
         .collect();
-    let body_layout = vehicle_body_layout(&dofs);
+    let body_layout = vehicle_body_layout(&dofs, &[]);
     let names = tyre_names();
     let name_refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let tyre_layout = tyre_forces_layout(&name_refs);
@@ -282,7 +285,7 @@ pub fn write_example(
         let t = ns_to_s(t_ns);
         for (p, ch) in point_channels.iter().enumerate() {
             let s = bridge_sample(p, t, options.cars);
-            max_defl[p] = max_defl[p].max(-s.uz_m);
+            max_defl[p] = max_defl[p].max(-s.disp_vertical_m);
             log.write_values(ch, t_ns, &s.values())?;
         }
         for (car, (body_ch, tyre_ch)) in car_channels.iter().enumerate() {

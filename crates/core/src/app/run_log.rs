@@ -1,17 +1,21 @@
-//! Streams a run into an MCAP file for Foxglove: bridge points, car DOFs,
-//! tyre forces, the 3D scene, and at the end the indices.
+//! Streams a run into an MCAP file for Foxglove: bridge points, car DOFs
+//! and body-point accelerations, tyre forces, the train's motion, the 3D
+//! scene with a frame per car, and at the end the warnings and the indices.
 
 use crate::case::solver::Fidelity;
 use crate::case::vehicle::DofName;
 use crate::indices::limits::{IndexKind, IndexValue};
 use crate::io::OutputError;
-use crate::io::foxglove::{BeamGeometry, CarGeometry, CarPose, SceneBuilder, SceneStyle};
+use crate::io::foxglove::{
+    BeamGeometry, CarGeometry, CarPose, FrameTransform, FrameTransforms, GroundGeometry, Log,
+    LogLevel as FoxgloveLogLevel, PierLine, SceneBuilder, SceneStyle, Time,
+};
 use crate::io::mcap::{
-    ChannelHandle, INDICES_TOPIC, LogOptions, LogSummary, McapLog, SCENE_TOPIC, Throttle,
-    body_topic, bridge_topic, tyres_topic,
+    ChannelHandle, INDICES_METADATA, INDICES_TOPIC, LOG_TOPIC, LogOptions, LogSummary, McapLog,
+    SCENE_TOPIC, TF_TOPIC, TRAIN_TOPIC, Throttle, body_topic, bridge_topic, tyres_topic,
 };
 use crate::io::schema::{
-    BodyDof, IndexRow, bridge_point_layout, tyre_forces_layout, vehicle_body_layout,
+    BodyDof, IndexRow, bridge_point_layout, train_layout, tyre_forces_layout, vehicle_body_layout,
 };
 use crate::simulate::prepare::Prepared;
 use crate::simulate::record::{CarProbe, Frame, FrameSink};
@@ -63,14 +67,26 @@ struct CarChannels {
     offset_m: f64,
 }
 
+/// The `/scene` channel, its builder, the `/tf` channel and their rate.
+struct SceneChannels {
+    scene: ChannelHandle,
+    builder: SceneBuilder,
+    tf: ChannelHandle,
+    transforms: FrameTransforms,
+    throttle: Throttle,
+}
+
 /// A [`FrameSink`] writing an MCAP file.
 pub struct RunLog {
     log: McapLog,
     level: LogLevel,
     points: Vec<ChannelHandle>,
     cars: Vec<CarChannels>,
+    train: Option<ChannelHandle>,
     indices: ChannelHandle,
-    scene: Option<(ChannelHandle, SceneBuilder, Throttle)>,
+    warnings: ChannelHandle,
+    label: String,
+    scene: Option<SceneChannels>,
     history: Throttle,
     /// Per scene beam: per node, per mode, (u_x, u_y, u_z).
     beam_shapes: Vec<Vec<Vec<[f64; 3]>>>,
@@ -80,6 +96,9 @@ pub struct RunLog {
     beam_z_m: f64,
     last_t_ns: u64,
 }
+
+/// Width of a pier column as drawn, m (a schematic: the line thickness).
+const PIER_DRAWN_WIDTH_M: f64 = 1.5;
 
 /// Height of the box drawn for a car body, m: it stands on the running
 /// surface (a schematic; the real body straddles the beam).
@@ -106,6 +125,8 @@ impl RunLog {
             &case.input_hash(),
         )?;
         let indices = log.add_indices_channel(INDICES_TOPIC, &index_kinds())?;
+        let warnings = log.add_log_channel(LOG_TOPIC)?;
+        let mut train = None;
         let mut points = Vec::new();
         let mut cars = Vec::new();
         let mut scene = None;
@@ -127,6 +148,7 @@ impl RunLog {
             } else {
                 Vec::new()
             };
+            train = Some(log.add_flat_channel(TRAIN_TOPIC, &train_layout())?);
             let layout = bridge_point_layout();
             for pt in &p.points {
                 points.push(
@@ -148,8 +170,12 @@ impl RunLog {
                         }
                     })
                     .collect();
-                let body =
-                    log.add_flat_channel(&body_topic(&probe.name), &vehicle_body_layout(&dofs))?;
+                let body_points: Vec<&str> =
+                    probe.body_points.iter().map(|b| b.name.as_str()).collect();
+                let body = log.add_flat_channel(
+                    &body_topic(&probe.name),
+                    &vehicle_body_layout(&dofs, &body_points),
+                )?;
                 let names: Vec<String> = probe
                     .tyres
                     .iter()
@@ -255,12 +281,64 @@ impl RunLog {
                     size_m: [c.model.length_m * 0.95, 2.9, CAR_BOX_HEIGHT_M],
                 })
                 .collect();
-            let ch = log.add_scene_channel(SCENE_TOPIC)?;
-            scene = Some((
-                ch,
-                SceneBuilder::new(SceneStyle::default(), beams, &car_geoms),
-                Throttle::hz(opts.scene_rate_hz),
-            ));
+            // Piers from their foot to the bearing seats, at rest; the
+            // ground under the modelled spans at the lowest pier foot (z = 0
+            // without piers), widened by 10 m on each side.
+            let mut pier_lines = Vec::new();
+            let mut ground = None;
+            if let Some(b) = &p.bridge {
+                for pier in &b.piers {
+                    let foot = b.model.nodes[pier.base_node];
+                    pier_lines.push(PierLine {
+                        base_m: [foot.x, foot.y, foot.z],
+                        top_m: [foot.x, foot.y, b.z_seat_m],
+                        width_m: PIER_DRAWN_WIDTH_M,
+                    });
+                }
+                let z = b
+                    .piers
+                    .iter()
+                    .map(|pier| b.model.nodes[pier.base_node].z)
+                    .fold(0.0_f64, f64::min);
+                let (x0, x1) = b
+                    .support_x_m
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, c), &x| {
+                        (a.min(x), c.max(x))
+                    });
+                if x0 < x1 {
+                    let half = b
+                        .track_beams
+                        .iter()
+                        .map(|g| g.y_m.abs() + g.half_width_m)
+                        .fold(0.0_f64, f64::max);
+                    ground = Some(GroundGeometry {
+                        x_m: [x0 - 10.0, x1 + 10.0],
+                        width_m: 2.0 * half + 20.0,
+                        z_m: z,
+                    });
+                }
+            }
+            let transforms = FrameTransforms {
+                transforms: car_geoms
+                    .iter()
+                    .map(|c| FrameTransform {
+                        timestamp: Time::default(),
+                        parent_frame_id: SceneStyle::default().frame_id,
+                        child_frame_id: c.id.clone(),
+                        translation: Default::default(),
+                        rotation: Default::default(),
+                    })
+                    .collect(),
+            };
+            scene = Some(SceneChannels {
+                scene: log.add_scene_channel(SCENE_TOPIC)?,
+                builder: SceneBuilder::new(SceneStyle::default(), beams, &car_geoms)
+                    .with_surroundings(&pier_lines, ground),
+                tf: log.add_transforms_channel(TF_TOPIC)?,
+                transforms,
+                throttle: Throttle::hz(opts.scene_rate_hz),
+            });
         }
         let beam_disp = beam_shapes
             .iter()
@@ -271,7 +349,10 @@ impl RunLog {
             level: opts.level,
             points,
             cars,
+            train,
             indices,
+            warnings,
+            label: case.label().to_string(),
             scene,
             history: Throttle::hz(opts.history_rate_hz),
             beam_shapes,
@@ -283,11 +364,25 @@ impl RunLog {
         })
     }
 
-    /// Writes `/indices` and closes the file (atomically renamed into place).
+    /// Writes the warnings (`/log`), the `indices` metadata and
+    /// `/indices`, and closes the file (atomically renamed into place).
     pub fn finish(mut self, summary: &Summary) -> Result<LogSummary, OutputError> {
         let t = self.last_t_ns;
+        for w in &summary.warnings {
+            let msg = Log {
+                timestamp: Time::from_ns(t),
+                level: FoxgloveLogLevel::Warning,
+                message: w.clone(),
+                name: "monorail-vbi".into(),
+                file: self.label.clone(),
+                line: 0,
+            };
+            self.log.write(&self.warnings, t, &msg)?;
+        }
+        let rows = index_rows(&summary.indices);
         self.log
-            .write_indices(&self.indices, t, index_rows(&summary.indices))?;
+            .metadata(INDICES_METADATA, &indices_metadata(&rows))?;
+        self.log.write_indices(&self.indices, t, rows)?;
         self.log.finish()
     }
 }
@@ -300,17 +395,25 @@ impl FrameSink for RunLog {
             return Ok(());
         }
         if self.history.due(t) {
-            for (ch, v) in self.points.iter().zip(f.points) {
-                // [u_y, u_z, θ_x, θ_y, v_y, v_z, θ̇_x, a_y, a_z, θ̈_x] → layout order
-                // (u_y, u_z, θ_x, v_y, v_z, θ̇_x, a_y, a_z, θ̈_x).
-                let vals = [v[0], v[1], v[2], v[4], v[5], v[6], v[7], v[8], v[9]];
-                self.log.write_values(ch, t, &vals)?;
+            if let Some(ch) = &self.train {
+                self.log
+                    .write_values(ch, t, &[f.position_m, f.view.speed_mps])?;
             }
-            for c in &self.cars {
+            for (ch, v) in self.points.iter().zip(f.points) {
+                // [u_y, u_z, θ_x, θ_y, v_y, v_z, θ̇_x, a_y, a_z, θ̈_x]: the
+                // layout's order.
+                self.log.write_values(ch, t, v)?;
+            }
+            for (k, c) in self.cars.iter().enumerate() {
                 self.values.clear();
                 self.values.extend(c.dofs.iter().map(|&i| f.view.x[i]));
                 self.values.extend(c.dofs.iter().map(|&i| f.view.xd[i]));
                 self.values.extend(c.dofs.iter().map(|&i| f.view.xdd[i]));
+                if let Some(points) = f.body_acc.get(k) {
+                    for &(ay, az) in points {
+                        self.values.extend([az, ay]);
+                    }
+                }
                 self.log.write_values(&c.body, t, &self.values)?;
                 self.values.clear();
                 self.values
@@ -318,9 +421,10 @@ impl FrameSink for RunLog {
                 self.log.write_values(&c.tyres, t, &self.values)?;
             }
         }
-        if let Some((ch, builder, throttle)) = self.scene.as_mut()
-            && throttle.due(t)
+        if let Some(sc) = self.scene.as_mut()
+            && sc.throttle.due(t)
         {
+            let builder = &mut sc.builder;
             for (b, shapes) in self.beam_shapes.iter().enumerate() {
                 let disp = &mut self.beam_disp[b];
                 for (node, modes) in shapes.iter().enumerate() {
@@ -350,8 +454,17 @@ impl FrameSink for RunLog {
                 };
                 builder.set_car(k, &pose)?;
             }
+            let stamp = Time::from_ns(t);
+            for (k, tf) in sc.transforms.transforms.iter_mut().enumerate() {
+                if let Some(pose) = builder.car_pose(k) {
+                    tf.timestamp = stamp;
+                    tf.translation = pose.position;
+                    tf.rotation = pose.orientation;
+                }
+            }
             let msg = builder.frame(t);
-            self.log.write(ch, t, msg)?;
+            self.log.write(&sc.scene, t, msg)?;
+            self.log.write(&sc.tf, t, &sc.transforms)?;
         }
         Ok(())
     }
@@ -363,6 +476,26 @@ pub(crate) fn index_kinds() -> Vec<serde_json::Value> {
         .iter()
         .filter_map(|k| serde_json::to_value(k).ok())
         .collect()
+}
+
+/// The `indices` metadata record: `n_fail`, and per index
+/// `<name>/<kind>` → the row as JSON (the `/indices` row), so that the
+/// verdict is in the file's summary section, readable before playback.
+pub(crate) fn indices_metadata(
+    rows: &[IndexRow<'_, IndexKind>],
+) -> std::collections::BTreeMap<String, String> {
+    let mut out = std::collections::BTreeMap::new();
+    let n_fail = rows.iter().filter(|r| r.pass == Some(false)).count();
+    out.insert("n_fail".to_string(), n_fail.to_string());
+    for r in rows {
+        let kind = serde_json::to_value(r.kind)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default();
+        let row = serde_json::to_string(r).unwrap_or_default();
+        out.insert(format!("{}/{kind}", r.name), row);
+    }
+    out
 }
 
 /// The rows of the `/indices` message: the summary's indices as judged.

@@ -29,7 +29,7 @@
 //! let mid = log.add_flat_channel("/bridge/beam1/mid", &bridge_point_layout())?;
 //! for step in 0..1000u64 {
 //!     let t_ns = step * 1_000_000; // 1 kHz
-//!     let sample = BridgePointSample { uz_m: -0.002, ..Default::default() };
+//!     let sample = BridgePointSample { disp_vertical_m: -0.002, ..Default::default() };
 //!     log.write_values(&mid, t_ns, &sample.values())?;
 //! }
 //! let summary = log.finish()?;
@@ -50,7 +50,10 @@ use serde::Serialize;
 
 use super::OutputError;
 use super::atomic::AtomicFile;
-use super::foxglove::{SCENE_UPDATE_SCHEMA, scene_update_schema};
+use super::foxglove::{
+    FRAME_TRANSFORMS_SCHEMA, LOG_SCHEMA, SCENE_UPDATE_SCHEMA, frame_transforms_schema, log_schema,
+    scene_update_schema,
+};
 use super::schema::{FlatLayout, INDICES_SCHEMA, IndexRow, IndicesMessage, indices_schema};
 
 /// Schema encoding of every channel.
@@ -242,6 +245,21 @@ impl McapLog {
     pub fn add_scene_channel(&mut self, topic: &str) -> Result<ChannelHandle, OutputError> {
         let schema = scene_update_schema().to_string();
         self.add_channel(topic, SCENE_UPDATE_SCHEMA, &schema, None)
+    }
+
+    /// Adds a `foxglove.FrameTransforms` channel (schema
+    /// [`frame_transforms_schema`]); write
+    /// [`super::foxglove::FrameTransforms`] with [`McapLog::write`].
+    pub fn add_transforms_channel(&mut self, topic: &str) -> Result<ChannelHandle, OutputError> {
+        let schema = frame_transforms_schema().to_string();
+        self.add_channel(topic, FRAME_TRANSFORMS_SCHEMA, &schema, None)
+    }
+
+    /// Adds a `foxglove.Log` channel (schema [`log_schema`]); write
+    /// [`super::foxglove::Log`] messages with [`McapLog::write`].
+    pub fn add_log_channel(&mut self, topic: &str) -> Result<ChannelHandle, OutputError> {
+        let schema = log_schema().to_string();
+        self.add_channel(topic, LOG_SCHEMA, &schema, None)
     }
 
     /// Adds the `/indices` channel (schema [`indices_schema`] over the
@@ -619,6 +637,15 @@ pub fn tyres_topic(car: &str) -> String {
 pub const INDICES_TOPIC: &str = "/indices";
 /// The 3D scene topic.
 pub const SCENE_TOPIC: &str = "/scene";
+/// The train's position and speed.
+pub const TRAIN_TOPIC: &str = "/train";
+/// The cars' frames (`foxglove.FrameTransforms`).
+pub const TF_TOPIC: &str = "/tf";
+/// The run's warnings (`foxglove.Log`).
+pub const LOG_TOPIC: &str = "/log";
+/// Name of the metadata record holding the summary indices (known before
+/// playback starts, unlike the `/indices` message at the end time).
+pub const INDICES_METADATA: &str = "indices";
 
 /// Every key of a TOML tree by its dotted path (`train.speed_kmh`), arrays
 /// of tables as `a[0].b`; strings unquoted, other values as inline TOML.

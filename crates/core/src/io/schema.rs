@@ -1,20 +1,22 @@
 //! Flat numeric message types and their JSON Schemas.
 //!
 //! Foxglove's Plot panel plots numeric fields by message path
-//! (`/bridge/0/s1-mid.uz_m`), so every time history we log is a *flat*
-//! JSON object of numbers: `{"t_s": 0.125, "uz_m": -0.0031, ...}`. A
+//! (`/bridge/0/s1-mid.disp_vertical_m`), so every time history we log is a *flat*
+//! JSON object of numbers: `{"t_s": 0.125, "disp_vertical_m": -0.0031, ...}`. A
 //! [`FlatLayout`] is the one description of such a message type: the MCAP
 //! writer derives the channel's JSON Schema from it ([`FlatLayout::json_schema`])
 //! and writes value slices against it ([`FlatLayout::write_json`]), so schema and
 //! messages agree by construction.
 //!
-//! Field names carry their unit (`uz_m`, `az_m_per_s2`, `running_front_1_left_N`) as
-//! case keys do; the first field is always `t_s`, the simulation time in
+//! Field names carry their unit (`disp_vertical_m`, `acc_vertical_mps2`,
+//! `running_front_1_left_force_n`) as case keys do, and are the base names of
+//! the `summary.json` keys of the same quantity (`disp_vertical_max_abs_m`); the first field is always `t_s`, the simulation time in
 //! seconds (the same instant as the message's `log_time` in ns), filled in by
 //! the writer.
 //!
 //! The standard layouts of the topics the solver writes are here too:
 //! [`bridge_point_layout`], [`vehicle_body_layout`], [`tyre_forces_layout`],
+//! [`train_layout`],
 //! and the one structured message, the `/indices` summary
 //! ([`IndicesMessage`], [`indices_schema`]).
 
@@ -32,13 +34,15 @@ pub const BRIDGE_POINT_SCHEMA: &str = "monorail_vbi.BridgePoint";
 pub const VEHICLE_BODY_SCHEMA: &str = "monorail_vbi.VehicleBody";
 /// Schema name of [`tyre_forces_layout`].
 pub const TYRE_FORCES_SCHEMA: &str = "monorail_vbi.TyreForces";
+/// Schema name of [`train_layout`].
+pub const TRAIN_SCHEMA: &str = "monorail_vbi.Train";
 /// Schema name of the `/indices` summary ([`indices_schema`]).
 pub const INDICES_SCHEMA: &str = "monorail_vbi.Indices";
 
 /// One numeric field of a flat message.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Field {
-    /// JSON key, with the unit in it (`uz_m`); letters, digits and `_`.
+    /// JSON key, with the unit in it (`disp_vertical_m`); letters, digits and `_`.
     pub name: String,
     /// Unit (SI, e.g. `m`, `m/s^2`, `N`, `rad`; `1` for a dimensionless index).
     pub unit: String,
@@ -248,31 +252,52 @@ impl BodyDof {
     }
 }
 
-/// Fields of [`bridge_point_layout`]: name, unit, description.
-const BRIDGE_POINT_FIELDS: [(&str, &str, &str); 9] = [
-    ("uy_m", "m", "lateral displacement"),
-    ("uz_m", "m", "vertical displacement (up positive)"),
-    ("rx_rad", "rad", "torsion angle about the beam axis"),
-    ("vy_m_per_s", "m/s", "lateral velocity"),
-    ("vz_m_per_s", "m/s", "vertical velocity"),
-    ("wx_rad_per_s", "rad/s", "torsional angular velocity"),
-    ("ay_m_per_s2", "m/s^2", "lateral acceleration"),
-    ("az_m_per_s2", "m/s^2", "vertical acceleration"),
+/// Fields of [`bridge_point_layout`]: name, unit, description. The names
+/// are the base names of `summary.json`'s point keys (`disp_vertical_m` ↔
+/// `disp_vertical_max_abs_m`) and the Python `Point` arrays
+/// (docs/outputs.md, *One name per quantity*).
+const BRIDGE_POINT_FIELDS: [(&str, &str, &str); 10] = [
+    ("disp_lateral_m", "m", "lateral displacement"),
     (
-        "alphax_rad_per_s2",
+        "disp_vertical_m",
+        "m",
+        "vertical displacement (up positive)",
+    ),
+    ("torsion_rad", "rad", "torsion angle about the beam axis"),
+    (
+        "rotation_rad",
+        "rad",
+        "vertical bending rotation about the lateral axis (the beam-end rotation at a span end)",
+    ),
+    ("vel_lateral_mps", "m/s", "lateral velocity"),
+    ("vel_vertical_mps", "m/s", "vertical velocity"),
+    ("vel_torsion_radps", "rad/s", "torsional angular velocity"),
+    (
+        "acc_lateral_mps2",
+        "m/s^2",
+        "lateral acceleration (unfiltered)",
+    ),
+    (
+        "acc_vertical_mps2",
+        "m/s^2",
+        "vertical acceleration (unfiltered)",
+    ),
+    (
+        "acc_torsion_radps2",
         "rad/s^2",
         "torsional angular acceleration",
     ),
 ];
 
-/// Layout of `/bridge/<beam>/<point>`: lateral and vertical displacement and
-/// torsion angle of a beam point, then their rates and accelerations, in the
-/// order of [`BridgePointSample::values`]. Axes: y lateral, z up, x along
-/// the beam (torsion about x).
+/// Layout of `/bridge/<beam>/<point>`: lateral and vertical displacement,
+/// torsion angle and bending rotation of a beam point, then the rates and
+/// accelerations of the translations and the torsion, in the order of
+/// [`BridgePointSample::values`]. Axes: y lateral, z up, x along the beam
+/// (torsion about x, bending rotation about y).
 pub fn bridge_point_layout() -> FlatLayout {
     let mut l = FlatLayout::new(
         BRIDGE_POINT_SCHEMA,
-        "Response of one track-beam point: lateral (y) and vertical (z) displacement and torsion (rotation about the beam axis x), their rates and accelerations",
+        "Response of one track-beam point: lateral (y) and vertical (z) displacement, torsion (rotation about the beam axis x) and bending rotation (about y), the rates and accelerations of the translations and the torsion",
     );
     for (name, unit, what) in BRIDGE_POINT_FIELDS {
         l.push(name, unit, what);
@@ -284,67 +309,86 @@ pub fn bridge_point_layout() -> FlatLayout {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct BridgePointSample {
     /// Lateral displacement, m.
-    pub uy_m: f64,
+    pub disp_lateral_m: f64,
     /// Vertical displacement (up positive), m.
-    pub uz_m: f64,
+    pub disp_vertical_m: f64,
     /// Torsion angle about the beam axis, rad.
-    pub rx_rad: f64,
+    pub torsion_rad: f64,
+    /// Vertical bending rotation (about the lateral axis), rad.
+    pub rotation_rad: f64,
     /// Lateral velocity, m/s.
-    pub vy_m_per_s: f64,
+    pub vel_lateral_mps: f64,
     /// Vertical velocity, m/s.
-    pub vz_m_per_s: f64,
+    pub vel_vertical_mps: f64,
     /// Torsional angular velocity, rad/s.
-    pub wx_rad_per_s: f64,
+    pub vel_torsion_radps: f64,
     /// Lateral acceleration, m/s².
-    pub ay_m_per_s2: f64,
+    pub acc_lateral_mps2: f64,
     /// Vertical acceleration, m/s².
-    pub az_m_per_s2: f64,
+    pub acc_vertical_mps2: f64,
     /// Torsional angular acceleration, rad/s².
-    pub alphax_rad_per_s2: f64,
+    pub acc_torsion_radps2: f64,
 }
 
 impl BridgePointSample {
     /// The values in layout order.
-    pub fn values(&self) -> [f64; 9] {
+    pub fn values(&self) -> [f64; 10] {
         [
-            self.uy_m,
-            self.uz_m,
-            self.rx_rad,
-            self.vy_m_per_s,
-            self.vz_m_per_s,
-            self.wx_rad_per_s,
-            self.ay_m_per_s2,
-            self.az_m_per_s2,
-            self.alphax_rad_per_s2,
+            self.disp_lateral_m,
+            self.disp_vertical_m,
+            self.torsion_rad,
+            self.rotation_rad,
+            self.vel_lateral_mps,
+            self.vel_vertical_mps,
+            self.vel_torsion_radps,
+            self.acc_lateral_mps2,
+            self.acc_vertical_mps2,
+            self.acc_torsion_radps2,
         ]
     }
 }
 
 /// Layout of `/vehicle/<car>/body`: the car's DOFs (body and bogies), then
 /// their velocities, then their accelerations — values are
-/// `[u_0..u_n, v_0..v_n, a_0..a_n]`, so a solver copies three slices.
-/// Field names are `<dof>_m`, `<dof>_m_per_s`, `<dof>_m_per_s2` (or `_rad…`).
-pub fn vehicle_body_layout(dofs: &[BodyDof]) -> FlatLayout {
+/// `[u_0..u_n, v_0..v_n, a_0..a_n]`, so a solver copies three slices —,
+/// then the vertical and lateral acceleration of each body point
+/// (`body_points`: `centre`, `above-<bogie>`).
+/// Field names are `<dof>_disp_m`, `<dof>_vel_mps`, `<dof>_acc_mps2` (`_rad`,
+/// `_radps`, `_radps2` for a rotation) and `<point>_acc_vertical_mps2`,
+/// `<point>_acc_lateral_mps2` (`-` in a point name becomes `_`).
+pub fn vehicle_body_layout(dofs: &[BodyDof], body_points: &[&str]) -> FlatLayout {
     let mut l = FlatLayout::new(
         VEHICLE_BODY_SCHEMA,
-        "Degrees of freedom of one car (body and bogies), their velocities and accelerations",
+        "Degrees of freedom of one car (body and bogies), their velocities and accelerations, and the accelerations of the car-body points",
     );
-    for (suffix, what) in [
-        ("", "displacement"),
-        ("_per_s", "velocity"),
-        ("_per_s2", "acceleration"),
+    for (quantity, what) in [
+        ("disp", "displacement"),
+        ("vel", "velocity"),
+        ("acc", "acceleration"),
     ] {
         for d in dofs {
-            let base = if d.rotational { "rad" } else { "m" };
-            let unit = match suffix {
-                "" => base.to_string(),
-                "_per_s" => format!("{base}/s"),
-                _ => format!("{base}/s^2"),
+            let (suffix, unit) = match (d.rotational, quantity) {
+                (false, "disp") => ("m", "m"),
+                (false, "vel") => ("mps", "m/s"),
+                (false, _) => ("mps2", "m/s^2"),
+                (true, "disp") => ("rad", "rad"),
+                (true, "vel") => ("radps", "rad/s"),
+                (true, _) => ("radps2", "rad/s^2"),
             };
             l.push(
-                &format!("{}_{base}{suffix}", d.name),
-                &unit,
+                &format!("{}_{quantity}_{suffix}", d.name),
+                unit,
                 &format!("{} {what}", d.name),
+            );
+        }
+    }
+    for p in body_points {
+        let name = p.replace(['-', '.'], "_");
+        for dir in ["vertical", "lateral"] {
+            l.push(
+                &format!("{name}_acc_{dir}_mps2"),
+                "m/s^2",
+                &format!("{dir} acceleration of the car body at {p}"),
             );
         }
     }
@@ -352,17 +396,31 @@ pub fn vehicle_body_layout(dofs: &[BodyDof]) -> FlatLayout {
 }
 
 /// Layout of `/vehicle/<car>/tyres`: the contact force of every tyre,
-/// `<tyre>_N` (compression positive; negative where the tyre would lift off,
-/// since the linear contact stays attached).
+/// `<tyre>_force_n` (compression positive; negative where the tyre would
+/// lift off, since the linear contact stays attached).
 pub fn tyre_forces_layout(tyres: &[&str]) -> FlatLayout {
     let mut l = FlatLayout::new(
         TYRE_FORCES_SCHEMA,
         "Contact force of every tyre of one car (running tyres vertical, guide and stabilising tyres lateral; compression positive)",
     );
     for t in tyres {
-        l.push(&format!("{t}_N"), "N", &format!("{t} tyre contact force"));
+        l.push(
+            &format!("{t}_force_n"),
+            "N",
+            &format!("{t} tyre contact force"),
+        );
     }
     l
+}
+
+/// Layout of `/train`: the train-front position and the speed.
+pub fn train_layout() -> FlatLayout {
+    FlatLayout::new(
+        TRAIN_SCHEMA,
+        "Reference motion of the train: position of its front along the track and its speed",
+    )
+    .field("position_m", "m", "train-front position along the track")
+    .field("speed_mps", "m/s", "train speed")
 }
 
 /// One row of [`IndicesMessage`]: an index as in `summary.json`, except
@@ -529,15 +587,16 @@ mod tests {
         // The typed sample and the layout must list the same fields in the
         // same order: compare the struct's serde keys with the layout.
         let s = BridgePointSample {
-            uy_m: 1.0,
-            uz_m: 2.0,
-            rx_rad: 3.0,
-            vy_m_per_s: 4.0,
-            vz_m_per_s: 5.0,
-            wx_rad_per_s: 6.0,
-            ay_m_per_s2: 7.0,
-            az_m_per_s2: 8.0,
-            alphax_rad_per_s2: 9.0,
+            disp_lateral_m: 1.0,
+            disp_vertical_m: 2.0,
+            torsion_rad: 3.0,
+            rotation_rad: 3.5,
+            vel_lateral_mps: 4.0,
+            vel_vertical_mps: 5.0,
+            vel_torsion_radps: 6.0,
+            acc_lateral_mps2: 7.0,
+            acc_vertical_mps2: 8.0,
+            acc_torsion_radps2: 9.0,
         };
         let typed = serde_json::to_value(s).unwrap();
         let l = bridge_point_layout();
@@ -560,20 +619,25 @@ mod tests {
 
     #[test]
     fn body_layout_groups_displacements_velocities_accelerations() {
-        let l = vehicle_body_layout(&[
-            BodyDof::translation("body_z"),
-            BodyDof::rotation("body_roll"),
-        ]);
+        let l = vehicle_body_layout(
+            &[
+                BodyDof::translation("body_z"),
+                BodyDof::rotation("body_roll"),
+            ],
+            &["above-bogie_front"],
+        );
         let names: Vec<&str> = l.fields().iter().map(|f| f.name.as_str()).collect();
         assert_eq!(
             names,
             [
-                "body_z_m",
-                "body_roll_rad",
-                "body_z_m_per_s",
-                "body_roll_rad_per_s",
-                "body_z_m_per_s2",
-                "body_roll_rad_per_s2"
+                "body_z_disp_m",
+                "body_roll_disp_rad",
+                "body_z_vel_mps",
+                "body_roll_vel_radps",
+                "body_z_acc_mps2",
+                "body_roll_acc_radps2",
+                "above_bogie_front_acc_vertical_mps2",
+                "above_bogie_front_acc_lateral_mps2"
             ]
         );
         assert_eq!(l.fields()[5].unit, "rad/s^2");
@@ -583,7 +647,7 @@ mod tests {
     #[test]
     fn tyre_layout_names_forces_in_newton() {
         let l = tyre_forces_layout(&["run_b1_fl", "guide_b1_fr"]);
-        assert_eq!(l.fields()[1].name, "guide_b1_fr_N");
+        assert_eq!(l.fields()[1].name, "guide_b1_fr_force_n");
         assert_eq!(l.fields()[1].unit, "N");
     }
 }

@@ -312,6 +312,83 @@ pub struct SceneUpdate {
     pub entities: Vec<SceneEntity>,
 }
 
+/// A transform from a parent frame to a child frame
+/// (`foxglove.FrameTransform`): a point `p` of the child frame is at
+/// `translation + rotation · p` in the parent frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FrameTransform {
+    /// Time of the transform.
+    pub timestamp: Time,
+    /// Parent frame (`world`).
+    pub parent_frame_id: String,
+    /// Child frame (`car0`, …).
+    pub child_frame_id: String,
+    /// Origin of the child frame in the parent frame, m.
+    pub translation: Vector3,
+    /// Orientation of the child frame in the parent frame.
+    pub rotation: Quaternion,
+}
+
+/// Several transforms in one message (`foxglove.FrameTransforms`).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct FrameTransforms {
+    /// The transforms.
+    pub transforms: Vec<FrameTransform>,
+}
+
+/// Level of a [`Log`] message; serialized as Foxglove's integer enum
+/// (`foxglove.LogLevel`: UNKNOWN 0, DEBUG 1, INFO 2, WARNING 3, ERROR 4,
+/// FATAL 5; we send the three below).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(into = "u8", try_from = "u8")]
+pub enum LogLevel {
+    /// Information.
+    Info,
+    /// A warning (the run's soft events).
+    Warning,
+    /// An error.
+    Error,
+}
+
+impl From<LogLevel> for u8 {
+    fn from(l: LogLevel) -> u8 {
+        match l {
+            LogLevel::Info => 2,
+            LogLevel::Warning => 3,
+            LogLevel::Error => 4,
+        }
+    }
+}
+
+impl TryFrom<u8> for LogLevel {
+    type Error = String;
+    fn try_from(v: u8) -> Result<Self, String> {
+        match v {
+            2 => Ok(LogLevel::Info),
+            3 => Ok(LogLevel::Warning),
+            4 => Ok(LogLevel::Error),
+            _ => Err(format!("log level {v} is not 2, 3 or 4")),
+        }
+    }
+}
+
+/// A log message (`foxglove.Log`), shown by Foxglove's Log panel.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Log {
+    /// Time of the message.
+    pub timestamp: Time,
+    /// Level.
+    pub level: LogLevel,
+    /// The text.
+    pub message: String,
+    /// Who wrote it (`monorail-vbi`).
+    pub name: String,
+    /// Source file (the case file).
+    pub file: String,
+    /// Line in `file` (0: not known).
+    pub line: u32,
+}
+
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
@@ -375,6 +452,17 @@ pub(crate) mod tests {
         assert_eq!(v["arrows"], json!([]));
         let back: SceneEntity = serde_json::from_value(v).unwrap();
         assert_eq!(back, e);
+    }
+
+    #[test]
+    fn log_level_is_foxgloves_integer() {
+        // foxglove.LogLevel: INFO 2, WARNING 3, ERROR 4.
+        assert_eq!(serde_json::to_string(&LogLevel::Warning).unwrap(), "3");
+        assert_eq!(
+            serde_json::from_str::<LogLevel>("4").unwrap(),
+            LogLevel::Error
+        );
+        assert!(serde_json::from_str::<LogLevel>("7").is_err());
     }
 
     #[test]

@@ -1,5 +1,7 @@
-//! The `foxglove.SceneUpdate` message family (the part we send) and the
-//! builders that draw the track beams and the train in Foxglove's 3D panel.
+//! The `foxglove.SceneUpdate` message family (the part we send), the
+//! `foxglove.FrameTransforms` of the cars and the `foxglove.Log` messages,
+//! and the builders that draw the track beams, piers, ground and train in
+//! Foxglove's 3D panel.
 //!
 //! Field names and types follow Foxglove's published JSON Schemas (npm
 //! `@foxglove/schemas`, `foxglove.SceneUpdate` and the types it references);
@@ -21,8 +23,14 @@ pub mod scene;
 pub mod schema;
 
 pub use messages::{
-    Color, CubePrimitive, Duration, KeyValuePair, LinePrimitive, LineType, Point3, Pose,
-    Quaternion, SceneEntity, SceneEntityDeletion, SceneUpdate, Time, Unused, Vector3,
+    Color, CubePrimitive, Duration, FrameTransform, FrameTransforms, KeyValuePair, LinePrimitive,
+    LineType, Log, LogLevel, Point3, Pose, Quaternion, SceneEntity, SceneEntityDeletion,
+    SceneUpdate, Time, Unused, Vector3,
 };
-pub use scene::{BeamGeometry, CarGeometry, CarPose, SceneBuilder, SceneStyle};
-pub use schema::{SCENE_UPDATE_SCHEMA, scene_update_schema};
+pub use scene::{
+    BeamGeometry, CarGeometry, CarPose, GroundGeometry, PierLine, SceneBuilder, SceneStyle,
+};
+pub use schema::{
+    FRAME_TRANSFORMS_SCHEMA, LOG_SCHEMA, SCENE_UPDATE_SCHEMA, frame_transforms_schema, log_schema,
+    scene_update_schema,
+};

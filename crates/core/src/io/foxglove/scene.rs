@@ -77,6 +77,29 @@ pub struct CarGeometry {
     pub size_m: [f64; 3],
 }
 
+/// A pier column to draw (undeformed: piers are drawn at rest), from its
+/// foot to the bearing seats.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PierLine {
+    /// Foot of the column in the scene frame, m.
+    pub base_m: [f64; 3],
+    /// Top (the bearing seats), m.
+    pub top_m: [f64; 3],
+    /// Column width, drawn as the line thickness, m.
+    pub width_m: f64,
+}
+
+/// The ground to draw: a thin flat box under the bridge.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GroundGeometry {
+    /// x range, m.
+    pub x_m: [f64; 2],
+    /// Width across the line (centred on y = 0), m.
+    pub width_m: f64,
+    /// Height of the ground surface, m.
+    pub z_m: f64,
+}
+
 /// Where a car is at one instant: its reference motion along the track
 /// (drawn true to scale) plus its dynamic response (drawn magnified).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -102,6 +125,7 @@ pub struct SceneBuilder {
     style: SceneStyle,
     beams: Vec<BeamGeometry>,
     n_beams: usize,
+    n_cars: usize,
     update: SceneUpdate,
 }
 
@@ -148,12 +172,75 @@ impl SceneBuilder {
         SceneBuilder {
             style,
             n_beams: beams.len(),
+            n_cars: cars.len(),
             beams,
             update: SceneUpdate {
                 deletions: Vec::new(),
                 entities,
             },
         }
+    }
+
+    /// Adds the static entities `piers` (one line per column, grey) and
+    /// `ground` (a thin brown box), drawn at rest in every frame.
+    pub fn with_surroundings(mut self, piers: &[PierLine], ground: Option<GroundGeometry>) -> Self {
+        let frame = self.style.frame_id.clone();
+        if !piers.is_empty() {
+            let mut e = SceneEntity::new(&frame, "piers");
+            for p in piers {
+                e.lines.push(LinePrimitive {
+                    kind: LineType::LineStrip,
+                    pose: Pose::default(),
+                    thickness: p.width_m,
+                    scale_invariant: false,
+                    points: vec![Point3::from_array(p.base_m), Point3::from_array(p.top_m)],
+                    color: self.style.beam_color,
+                    colors: Vec::new(),
+                    indices: Vec::new(),
+                });
+            }
+            self.update.entities.push(e);
+        }
+        if let Some(g) = ground {
+            let mut e = SceneEntity::new(&frame, "ground");
+            const THICKNESS_M: f64 = 0.2;
+            e.cubes.push(CubePrimitive {
+                pose: Pose {
+                    position: Vector3 {
+                        x: 0.5 * (g.x_m[0] + g.x_m[1]),
+                        y: 0.0,
+                        z: g.z_m - 0.5 * THICKNESS_M,
+                    },
+                    orientation: Quaternion::IDENTITY,
+                },
+                size: Vector3 {
+                    x: g.x_m[1] - g.x_m[0],
+                    y: g.width_m,
+                    z: THICKNESS_M,
+                },
+                color: Color {
+                    r: 0.45,
+                    g: 0.38,
+                    b: 0.3,
+                    a: 1.0,
+                },
+            });
+            self.update.entities.push(e);
+        }
+        self
+    }
+
+    /// The pose of car `index`'s box as last set (the `car<k>` frame of
+    /// `/tf`).
+    pub fn car_pose(&self, index: usize) -> Option<Pose> {
+        if index >= self.n_cars {
+            return None;
+        }
+        self.update
+            .entities
+            .get(self.n_beams + index)
+            .and_then(|e| e.cubes.first())
+            .map(|c| c.pose)
     }
 
     /// The style.
@@ -204,11 +291,12 @@ impl SceneBuilder {
     /// Sets car `index`'s box pose: position + Rz(heading)·(scale ×
     /// displacement), orientation Rz(heading)·R(rotation_scale × rotation).
     pub fn set_car(&mut self, index: usize, pose: &CarPose) -> Result<(), OutputError> {
-        let n_cars = self.update.entities.len() - self.n_beams;
+        let n_cars = self.n_cars;
         let Some(cube) = self
             .update
             .entities
             .get_mut(self.n_beams + index)
+            .filter(|_| index < n_cars)
             .and_then(|e| e.cubes.first_mut())
         else {
             return Err(index_error("car index", n_cars, index));
@@ -331,5 +419,39 @@ mod tests {
         assert!((matrix(cube.pose.orientation) - want).amax() < 8.0 * f64::EPSILON);
         assert_eq!(cube.size.x, 15.0);
         assert!(sb.set_car(1, &CarPose::default()).is_err());
+        assert_eq!(sb.car_pose(0), Some(cube.pose));
+    }
+
+    #[test]
+    fn piers_and_ground_are_static_entities_after_the_cars() {
+        let car = CarGeometry {
+            id: "c1".into(),
+            size_m: [15.0, 3.0, 3.5],
+        };
+        let pier = PierLine {
+            base_m: [22.0, 0.0, 0.0],
+            top_m: [22.0, 0.0, 8.0],
+            width_m: 1.8,
+        };
+        let ground = GroundGeometry {
+            x_m: [-10.0, 50.0],
+            width_m: 30.0,
+            z_m: 0.0,
+        };
+        let mut sb = SceneBuilder::new(SceneStyle::default(), vec![two_node_beam()], &[car])
+            .with_surroundings(&[pier], Some(ground));
+        // The car keeps its index; the piers and the ground are not cars.
+        sb.set_car(0, &CarPose::default()).unwrap();
+        assert!(sb.set_car(1, &CarPose::default()).is_err());
+        assert!(sb.car_pose(1).is_none());
+        let u = sb.frame(0);
+        let ids: Vec<&str> = u.entities.iter().map(|e| e.id.as_str()).collect();
+        assert_eq!(ids, ["beam/b1", "car/c1", "piers", "ground"]);
+        let p = &u.entities[2].lines[0];
+        assert_eq!((p.points[0].z, p.points[1].z, p.thickness), (0.0, 8.0, 1.8));
+        let g = u.entities[3].cubes[0];
+        // Top face of the ground box at z = 0, spanning the x range.
+        assert!((g.pose.position.z + 0.5 * g.size.z).abs() < 1e-15);
+        assert_eq!((g.pose.position.x, g.size.x), (20.0, 60.0));
     }
 }

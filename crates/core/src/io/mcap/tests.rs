@@ -91,7 +91,7 @@ fn summary_has_statistics_chunk_and_message_indexes() {
         .unwrap();
     for i in 0..400u64 {
         let s = BridgePointSample {
-            uz_m: -(i as f64) * 1e-5,
+            disp_vertical_m: -(i as f64) * 1e-5,
             ..Default::default()
         };
         log.write_values(&ch, i * 1_000_000, &s.values()).unwrap();
