@@ -35,6 +35,9 @@ enum Command {
     /// searched key (e.g. the speed) in which every code limit holds, and
     /// the index governing each boundary (envelope.csv, docs/sweeps.md).
     Envelope(commands::envelope::Args),
+    /// Write the time histories of an MCAP log as CSV files, one per topic
+    /// (t_s, then every field with its unit).
+    Export(commands::export::Args),
     /// Compute the bridge's natural modes (table, or JSON with --json).
     Modes(commands::modes::Args),
     /// Run one coupled train-bridge simulation (summary.json, MCAP log).
@@ -64,6 +67,7 @@ fn main() -> ExitCode {
         Command::Check(a) => commands::check::run(a),
         Command::Comfort(a) => commands::comfort::run(a),
         Command::Envelope(a) => commands::envelope::run(a),
+        Command::Export(a) => commands::export::run(a),
         Command::Profile(a) => commands::profile::run(a),
         Command::Modes(a) => commands::modes::run(a),
         Command::Run(a) => commands::run::run(a),

@@ -4,6 +4,7 @@ pub mod check;
 pub mod check_vehicle;
 pub mod comfort;
 pub mod envelope;
+pub mod export;
 pub mod modes;
 pub mod profile;
 pub mod run;

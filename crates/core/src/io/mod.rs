@@ -13,6 +13,7 @@
 //! is [`crate::app::run_log`].
 
 pub mod atomic;
+pub mod export;
 pub mod foxglove;
 pub mod mcap;
 pub mod schema;
