@@ -185,10 +185,31 @@ fn results_are_byte_identical_for_jobs_1_and_2() {
         "{stdout}"
     );
     assert_eq!(stdout.lines().count(), 1 + 12 + 1, "{stdout}");
-    // No progress bar when stderr is not a terminal.
+    // No progress bar when stderr is not a terminal: plain lines instead
+    // (every 5 % of the cases, so each of 12), no terminal control codes.
     let stderr = String::from_utf8_lossy(&a.stderr);
-    assert!(!stderr.contains("ETA"), "{stderr}");
-    assert_eq!(stderr.trim(), "sweep: 12 cases, 12 to run on 1 threads");
+    assert!(
+        !stderr.contains('\r') && !stderr.contains('\u{1b}'),
+        "{stderr}"
+    );
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines[0], "sweep: 12 cases, 12 to run on 1 thread");
+    assert_eq!(lines.len(), 1 + 12, "{stderr}");
+    assert!(
+        lines[1].starts_with("sweep: 1/12 cases (8 %), elapsed "),
+        "{stderr}"
+    );
+    assert!(lines[1].contains(", ETA "), "{stderr}");
+    assert!(
+        lines[12].starts_with("sweep: 12/12 cases (100 %), elapsed "),
+        "{stderr}"
+    );
+    assert!(!lines[12].contains("ETA"), "{stderr}");
+    let stderr_b = String::from_utf8_lossy(&b.stderr);
+    assert!(
+        stderr_b.starts_with("sweep: 12 cases, 12 to run on 2 threads\n"),
+        "{stderr_b}"
+    );
     let q = run(
         d.path(),
         &[

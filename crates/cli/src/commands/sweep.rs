@@ -43,7 +43,8 @@ pub struct Args {
     /// the sweep and its results are complete).
     #[arg(long)]
     pub fail_on_limit: bool,
-    /// No progress bar (it is also off when stderr is not a terminal).
+    /// No progress report (a bar on a terminal; plain lines every 5 % of the
+    /// cases or 30 s when stderr is not a terminal).
     #[arg(long, short = 'q')]
     pub quiet: bool,
     /// Test only: the case runner, `fake[:sleep_ms=N,work=N]` (a
@@ -100,7 +101,8 @@ impl SweepObserver for Progress {
                     p.in_shard, p.grid_points
                 )
             };
-            line.push_str(&format!(", {} to run on {} threads", p.to_run, p.jobs));
+            let threads = if p.jobs == 1 { "thread" } else { "threads" };
+            line.push_str(&format!(", {} to run on {} {threads}", p.to_run, p.jobs));
             if p.resumed > 0 {
                 line.push_str(&format!(", {} done earlier", p.resumed));
             }

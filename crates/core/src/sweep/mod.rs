@@ -62,6 +62,7 @@
 mod drive;
 pub mod envelope;
 mod error;
+pub mod eta;
 mod execute;
 mod expand;
 #[cfg(any(test, feature = "fake-runner"))]
