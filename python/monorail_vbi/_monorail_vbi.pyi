@@ -7,7 +7,7 @@ layer wraps (use those: ``monorail_vbi.run``, ``monorail_vbi.sperling``, …).
 
 import os
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Optional, Tuple, Union, final
+from typing import Any, Callable, Iterable, Mapping, Optional, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -249,10 +249,15 @@ def sweep_statistics(grid: Grid, columns: list[str], rows_json: list[str]) -> st
     ...
 
 def sweep_rows(
-    grid: Grid, points: Optional[list[int]] = None, jobs: int = 0, progress: bool = False
+    grid: Grid,
+    points: Optional[list[int]] = None,
+    jobs: int = 0,
+    progress: bool = False,
+    callback: Optional[Callable[[int, int], object]] = None,
 ) -> dict[str, Any]:
     """Runs grid points (all for None) on ``jobs`` threads (0: all cores),
-    GIL released, Ctrl-C honoured; ``columns``, ``rows`` (``(index, JSON
-    text)`` pairs in index order), ``state``, ``counts``, ``warnings`` (see
+    GIL released, Ctrl-C honoured; ``callback(done, total)`` as cases
+    finish; ``columns``, ``rows`` (``(index, JSON text)`` pairs in index
+    order), ``state``, ``counts``, ``warnings`` (see
     ``monorail_vbi.sweep``)."""
     ...

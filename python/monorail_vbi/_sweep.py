@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import json
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 from ._monorail_vbi import Grid
 from ._monorail_vbi import sweep_rows as _sweep_rows
@@ -66,7 +66,7 @@ def rows_frame(columns: Sequence[str], rows: Sequence[Mapping[str, Any]]) -> Any
 def sweep(
     grid_or_path: GridLike,
     jobs: Optional[int] = None,
-    progress: bool = True,
+    progress: Union[bool, Callable[[int, int], Any]] = True,
     as_frame: bool = False,
     points: Optional[Sequence[int]] = None,
 ) -> Any:
@@ -90,8 +90,19 @@ def sweep(
         "axes": {"train.speed_kmh": [40, 60, 80]}, "zip": [...]}``.
     jobs : int, optional
         Worker threads (default: all cores). Rows do not depend on it.
-    progress : bool
-        Draw a progress bar (rate, ETA) on stderr when it is a terminal.
+    progress : bool or callable
+        ``True``: a progress report on stderr, a bar (rate, ETA) when it is
+        a terminal, plain lines (every 5 % of the cases or 30 s) when it is
+        not. A callable: ``progress(done, total)`` is called on the calling
+        thread as cases finish (at most every 0.1 s, and once at the end)
+        and nothing is drawn, e.g. to drive tqdm in Jupyter::
+
+            from tqdm.auto import tqdm
+            with tqdm(total=len(grid), unit="case") as bar:
+                rows = mv.sweep(grid, progress=lambda done, total: bar.update(done - bar.n))
+
+        An exception raised by the callable stops the sweep as Ctrl-C does
+        and is raised. ``False``: nothing.
     as_frame : bool
         Return a pandas DataFrame (needs pandas: ``pip install pandas``)
         instead of a list of dicts.
@@ -120,7 +131,10 @@ def sweep(
         raise ValueError(f"jobs = {jobs!r}: a whole number of threads >= 1 (or None for all cores)")
     g = as_grid(grid_or_path)
     pts = None if points is None else [int(k) for k in points]
-    native = _sweep_rows(g, pts, jobs or 0, progress)
+    if callable(progress):
+        native = _sweep_rows(g, pts, jobs or 0, False, progress)
+    else:
+        native = _sweep_rows(g, pts, jobs or 0, bool(progress))
     columns, rows = _decode(native)
     plain = [r for _, r in rows]
     return rows_frame(columns, plain) if as_frame else plain

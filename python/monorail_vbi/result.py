@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Union
 
@@ -137,6 +138,15 @@ class Car:
         return self.tyre_force_n[:, _index(self.tyre_names, name, "tyre", self.name)]
 
 
+def _dof_units(dof: str) -> tuple:
+    """Unit suffixes of a DOF's displacement and acceleration names
+    (``("m", "mps2")``, or ``("rad", "radps2")`` for a rotation), as in the
+    MCAP log's ``<dof>_disp_m`` / ``<dof>_acc_mps2``."""
+    if dof.endswith((".roll", ".pitch", ".yaw")):
+        return ("rad", "radps2")
+    return ("m", "mps2")
+
+
 def _window(w: Optional[Dict[str, Any]], time_s: np.ndarray) -> slice:
     """The samples of a ``summary.json`` car window (its first time is one
     of the record's times, so the search is exact)."""
@@ -242,8 +252,9 @@ class Result:
                     s[f"bridge/{p.beam}/{p.name}/{q}"] = getattr(p, q)
             for c in self.cars:
                 for j, d in enumerate(c.dof_names):
-                    s[f"vehicle/{c.name}/dof/{d}/disp"] = c.dof_disp[:, j]
-                    s[f"vehicle/{c.name}/dof/{d}/acc"] = c.dof_acc[:, j]
+                    disp, acc = _dof_units(d)
+                    s[f"vehicle/{c.name}/dof/{d}/disp_{disp}"] = c.dof_disp[:, j]
+                    s[f"vehicle/{c.name}/dof/{d}/acc_{acc}"] = c.dof_acc[:, j]
                 for j, b in enumerate(c.body_point_names):
                     s[f"vehicle/{c.name}/body/{b}/acc_vertical_mps2"] = c.body_acc_vertical_mps2[:, j]
                     s[f"vehicle/{c.name}/body/{b}/acc_lateral_mps2"] = c.body_acc_lateral_mps2[:, j]
@@ -258,7 +269,8 @@ class Result:
         * ``time_s``, ``position_m``, ``speed_mps``;
         * ``bridge/<beam>/<point>/<quantity>`` with a quantity of
           :data:`POINT_QUANTITIES`;
-        * ``vehicle/<car>/dof/<dof>/disp`` and ``.../acc``;
+        * ``vehicle/<car>/dof/<dof>/disp_m`` and ``.../acc_mps2``
+          (``disp_rad``, ``acc_radps2`` for a roll, pitch or yaw DOF);
         * ``vehicle/<car>/body/<point>/acc_vertical_mps2`` and
           ``.../acc_lateral_mps2``;
         * ``vehicle/<car>/tyre/<tyre>/force_n``.
@@ -268,10 +280,22 @@ class Result:
     def __getitem__(self, name: str) -> np.ndarray:
         """The history ``name`` (see :meth:`names`), ``(n_samples,)``; columns
         of the car arrays are views."""
-        try:
-            return self._all_series()[name]
-        except KeyError:
-            raise KeyError(f"no history {name!r}; see Result.names()") from None
+        series = self._all_series()
+        if name in series:
+            return series[name]
+        # Before units were in every name: ``.../dof/<dof>/disp`` and ``/acc``.
+        head, _, last = name.rpartition("/")
+        if head.startswith("vehicle/") and "/dof/" in head and last in ("disp", "acc"):
+            disp, acc = _dof_units(head.rsplit("/", 1)[-1])
+            new = f"{head}/disp_{disp}" if last == "disp" else f"{head}/acc_{acc}"
+            if new in series:
+                warnings.warn(
+                    f"history name {name!r} is deprecated: use {new!r} (units in every name)",
+                    DeprecationWarning,
+                    stacklevel=2,
+                )
+                return series[new]
+        raise KeyError(f"no history {name!r}; see Result.names()")
 
     def to_pandas(self):
         """Every history as a ``pandas.DataFrame``: one column per name of

@@ -200,3 +200,21 @@ def test_the_gil_test_detects_a_held_gil():
     ticks, seconds = ticks_during(lambda: sorted(data))
     assert seconds > 0.05
     assert ticks < 10
+
+
+def test_every_history_name_carries_its_unit(short_result):
+    r = short_result
+    units = ("_s", "_m", "_mps", "_mps2", "_rad", "_radps2", "_n")
+    for name in r.names():
+        assert name.endswith(units), name
+    car = r.car("car0")
+    j = car.dof_names.index("body.z")
+    np.testing.assert_array_equal(r["vehicle/car0/dof/body.z/disp_m"], car.dof_disp[:, j])
+    np.testing.assert_array_equal(r["vehicle/car0/dof/body.z/acc_mps2"], car.dof_acc[:, j])
+    roll = car.dof_names.index("body.roll")
+    np.testing.assert_array_equal(r["vehicle/car0/dof/body.roll/disp_rad"], car.dof_disp[:, roll])
+    # The names before units were added still work, with a warning.
+    with pytest.warns(DeprecationWarning, match="acc_mps2"):
+        old = r["vehicle/car0/dof/body.z/acc"]
+    np.testing.assert_array_equal(old, car.dof_acc[:, j])
+    assert "vehicle/car0/dof/body.z/acc" not in r.names()

@@ -9,6 +9,7 @@ import os
 import pickle
 import signal
 import subprocess
+import sys
 import threading
 import time
 
@@ -173,3 +174,56 @@ def test_statistics_equal_the_cli_stats_jsonl_and_numpy(cli, tmp_path, rows_jobs
     # A DataFrame of the rows gives the same statistics.
     frame = mv.statistics(SHORT_GRID, mv.sweep(SHORT_GRID, jobs=1, progress=False, as_frame=True))
     assert frame == stats
+
+
+def test_progress_callback_counts_every_case_on_the_calling_thread(rows_jobs1):
+    calls = []
+    caller = threading.get_ident()
+
+    def progress(done, total):
+        assert threading.get_ident() == caller
+        calls.append((done, total))
+
+    rows = mv.sweep(SHORT_GRID, jobs=2, progress=progress)
+    assert rows == rows_jobs1  # the callback changes nothing
+    assert calls and calls[-1] == (6, 6)
+    dones = [d for d, _ in calls]
+    assert dones == sorted(set(dones)), calls  # increasing, no repeats
+    assert all(t == 6 for _, t in calls)
+
+
+class FakeTqdm:
+    """What the documented tqdm idiom uses: ``n`` and ``update(k)``."""
+
+    def __init__(self, total):
+        self.total, self.n = total, 0
+
+    def update(self, k):
+        self.n += k
+
+
+def test_tqdm_idiom_of_the_docs_reaches_the_total():
+    grid = mv.Grid.from_toml(SHORT_GRID)
+    bar = FakeTqdm(total=len(grid))
+    mv.sweep(grid, progress=lambda done, total: bar.update(done - bar.n))
+    assert bar.n == bar.total == 6
+
+
+def test_an_exception_in_the_callback_stops_the_sweep():
+    def boom(done, total):
+        raise ValueError("stop here")
+
+    with pytest.raises(ValueError, match="stop here"):
+        mv.sweep(SHORT_GRID, jobs=1, progress=boom)
+
+
+def test_progress_true_prints_plain_lines_when_stderr_is_not_a_terminal(tmp_path):
+    script = (
+        "import monorail_vbi as mv, sys\n"
+        f"mv.sweep({str(SHORT_GRID)!r}, jobs=1, progress=True)\n"
+    )
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    lines = [l for l in p.stderr.splitlines() if l.startswith("sweep: ")]
+    assert lines[-1].startswith("sweep: 6/6 cases (100 %), elapsed "), p.stderr
+    assert "\r" not in p.stderr and "\x1b" not in p.stderr

@@ -44,7 +44,7 @@ fn writes_x_and_six_paths_over_the_default_range() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "x_m,running_left,running_right,guide_left,guide_right,stabilizing_left,stabilizing_right"
+        "x_m,running_left_m,running_right_m,guide_left_m,guide_right_m,stabilizing_left_m,stabilizing_right_m"
     );
     // −100 … 44 + 100 m every 0.05 m.
     assert_eq!(lines.len(), 1 + 4881);

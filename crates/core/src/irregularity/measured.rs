@@ -1,7 +1,8 @@
 //! Measured profiles read from CSV.
 //!
 //! Format: a header row naming `x_m` and one or more tyre paths
-//! (`running_left`, …, `stabilizing_right`, any order), then one row per
+//! (`running_left`, …, `stabilizing_right`, any order; or with the unit,
+//! `running_left_m`, as `monorail-vbi profile` writes them), then one row per
 //! station, comma-separated, values in metres; `x_m` increases strictly.
 //! Empty lines and lines starting with `#` are skipped (a numeric CSV of
 //! [`crate::table::csv`], with comments). The CSV written by
@@ -140,7 +141,7 @@ pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, MeasuredErr
         let name = name.as_str();
         if name == "x_m" && x_col.is_none() {
             x_col = Some(j);
-        } else if let Some(p) = TrackPath::from_name(name)
+        } else if let Some(p) = TrackPath::from_name(name.strip_suffix("_m").unwrap_or(name))
             && !cols.iter().any(|(_, q)| *q == p)
         {
             cols.push((j, p));
@@ -150,6 +151,9 @@ pub fn parse_csv(text: &str, label: &str) -> Result<MeasuredProfile, MeasuredErr
                 allowed.push_str(", ");
                 allowed.push_str(n);
             }
+            allowed.push_str(
+                " (each path with or without the unit suffix `_m`, as `profile` writes it)",
+            );
             if let Some(s) = closest(name, names.iter().copied().chain(["x_m"])) {
                 allowed = format!("did you mean \"{s}\"? {allowed}");
             }
@@ -298,6 +302,20 @@ impl MeasuredProfile {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn path_columns_may_carry_their_unit() {
+        // The header `monorail-vbi profile` writes (`running_left_m`) names
+        // the same paths as the bare names.
+        let bare = parse_csv("x_m,running_left,guide_right\n0,1,2\n1,3,4\n", "p.csv").unwrap();
+        let unit = parse_csv("x_m,running_left_m,guide_right_m\n0,1,2\n1,3,4\n", "p.csv").unwrap();
+        for p in [TrackPath::RunningLeft, TrackPath::GuideRight] {
+            assert_eq!(bare.column(p), unit.column(p));
+            assert!(unit.column(p).is_some());
+        }
+        // One path twice (with and without the unit) is refused.
+        assert!(parse_csv("x_m,running_left,running_left_m\n0,1,2\n1,3,4\n", "p.csv").is_err());
+    }
 
     #[test]
     fn reads_columns_in_any_order_and_resamples() {

@@ -319,8 +319,9 @@ impl ProfileSet {
     /// number in the shortest form that reads back to the same f64.
     pub fn write_csv<W: Write>(&self, mut w: W) -> std::io::Result<()> {
         write!(w, "x_m")?;
+        // Every column carries its unit (metres), as the MCAP fields do.
         for p in TrackPath::ALL {
-            write!(w, ",{}", p.name())?;
+            write!(w, ",{}_m", p.name())?;
         }
         writeln!(w)?;
         for i in 0..self.grid.n {
@@ -406,7 +407,7 @@ mod tests {
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(
             lines[0],
-            "x_m,running_left,running_right,guide_left,guide_right,stabilizing_left,stabilizing_right"
+            "x_m,running_left_m,running_right_m,guide_left_m,guide_right_m,stabilizing_left_m,stabilizing_right_m"
         );
         assert_eq!(lines.len(), 5);
         assert_eq!(lines[1], "-0.1,0,0,0,-0.2,0,0");
