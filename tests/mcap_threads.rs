@@ -24,7 +24,7 @@ fn writing_and_finishing_spawn_no_thread() {
         log.write_values(
             &ch,
             i * 1_000_000,
-            &[x.sin(), x.cos(), x, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            &[x.sin(), x.cos(), x, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
         )
         .unwrap();
         if i % 1000 == 0 {
