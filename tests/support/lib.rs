@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 
+pub mod input_properties;
+
 /// Absolute path of a file under the repository's `cases/` directory.
 pub fn case_path(rel: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

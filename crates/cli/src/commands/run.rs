@@ -7,7 +7,7 @@ use Align::{Left as L, Right as R};
 use monorail_vbi_core::app::job::{create_parent_dir, run_case, write_summary};
 use monorail_vbi_core::app::run_log::{LogLevel, RunLogOptions};
 use monorail_vbi_core::case::Case;
-use monorail_vbi_core::case::overrides::parse_value;
+use monorail_vbi_core::case::overrides::parse_set;
 use monorail_vbi_core::indices::report::{failing, render_table, render_verdict};
 use monorail_vbi_core::simulate::summary::Summary;
 use monorail_vbi_core::table::text::{Align, Column, TextTable};
@@ -56,17 +56,10 @@ pub struct Args {
     pub all_indices: bool,
 }
 
-/// Parses `--set key=value` arguments.
+/// Parses `--set key=value` arguments ([`parse_set`]).
 pub fn parse_sets(sets: &[String]) -> Result<Vec<(String, toml::Value)>, UsageError> {
     sets.iter()
-        .map(|s| {
-            let (k, v) = s.split_once('=').ok_or_else(|| {
-                UsageError(format!(
-                    "--set {s}: expected KEY=VALUE (e.g. --set train.speed_kmh=60)"
-                ))
-            })?;
-            Ok((k.trim().to_string(), parse_value(v.trim())))
-        })
+        .map(|s| parse_set(s).map_err(UsageError))
         .collect()
 }
 

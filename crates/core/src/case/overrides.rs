@@ -69,6 +69,17 @@ pub fn parse_value(text: &str) -> toml::Value {
     }
 }
 
+/// Splits one `--set KEY=VALUE` argument at its first `=` into the key path
+/// (trimmed) and the value ([`parse_value`] of the trimmed text). The error,
+/// for an argument without `=`, says what is expected; the key path itself is
+/// checked when it is applied ([`set_path`]).
+pub fn parse_set(arg: &str) -> Result<(String, toml::Value), String> {
+    let (k, v) = arg.split_once('=').ok_or_else(|| {
+        format!("--set {arg}: expected KEY=VALUE (e.g. --set train.speed_kmh=60)")
+    })?;
+    Ok((k.trim().to_string(), parse_value(v.trim())))
+}
+
 /// Sets `value` at `path` in `root`, creating intermediate tables. Whether
 /// the key exists in the format is checked afterwards, when the tree is
 /// deserialized.

@@ -1,0 +1,8 @@
+//! Fuzz target `measured_csv`: see `monorail_vbi_verification::input_properties::measured_csv` for the property.
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    if let Ok(text) = std::str::from_utf8(data) {
+        monorail_vbi_verification::input_properties::measured_csv(text);
+    }
+});

@@ -1,0 +1,8 @@
+//! Fuzz target `vehicle`: see `monorail_vbi_verification::input_properties::vehicle` for the property.
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    if let Ok(text) = std::str::from_utf8(data) {
+        monorail_vbi_verification::input_properties::vehicle(text);
+    }
+});
