@@ -81,21 +81,22 @@ for t in "${targets[@]}"; do
         -artifact_prefix="$artifacts/" >"$log" 2>&1
     rc=$?
     set -e
-    execs="$(grep -h 'stat::number_of_executed_units' "$log" | awk '{s += $2} END {print s + 0}')"
+    execs="$( (grep -h 'stat::number_of_executed_units' "$log" || true) | awk '{s += $2} END {print s + 0}')"
     crashes="$(find "$artifacts" -type f | wc -l)"
     echo "$t: exit $rc, $execs executions in $seconds s, $crashes artefact(s) in fuzz/artifacts/$t" | tee -a "$summary"
     [ "$rc" -eq 0 ] || status=1
     # Keep the corpus small: the inputs that cover what the whole does
-    # (what `cargo fuzz cmin` does: a libFuzzer merge into an empty dir).
+    # (what `cargo fuzz cmin` does: a libFuzzer merge into an empty dir),
+    # cut to 2 KiB (the shipped files, longer, are read as seeds each run).
     fresh="$(mktemp -d)"
     if nice -n 19 "$bin/$t" -merge=1 "$fresh" "$corpus" -timeout="$timeout_s" \
-        -rss_limit_mb="$rss_mb" -max_len=16384 >>"$log" 2>&1; then
+        -rss_limit_mb="$rss_mb" -max_len=2048 >>"$log" 2>&1; then
         rm -rf "$corpus" && mv "$fresh" "$corpus"
     else
         rm -rf "$fresh"
         status=1
     fi
-    echo "   corpus: $(find "$corpus" -type f | wc -l) files, $(du -sh "$corpus" | cut -f1)" | tee -a "$summary"
+    echo "   corpus: $(find "$corpus" -type f | wc -l) files, $(cat "$corpus"/* 2>/dev/null | wc -c) bytes" | tee -a "$summary"
 done
 echo "summary in $summary"
 exit "$status"

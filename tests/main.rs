@@ -19,6 +19,8 @@ mod fe_convergence;
 mod foxglove_scene;
 mod impact_coefficient;
 mod indices;
+mod input_properties;
+mod input_schema;
 mod install_docs;
 mod irregularity;
 mod mcap_samples;

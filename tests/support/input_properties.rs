@@ -13,13 +13,13 @@
 //! from an invalid one.
 
 use monorail_vbi_core::ExitStatus;
+use monorail_vbi_core::case::file_kind::FileKind;
 use monorail_vbi_core::case::overrides::parse_set;
 use monorail_vbi_core::case::vehicle::VehicleSpec;
-use monorail_vbi_core::case::file_kind::FileKind;
 use monorail_vbi_core::case::{Case, CaseError, build};
+use monorail_vbi_core::irregularity::Grid as ProfileGrid;
 use monorail_vbi_core::irregularity::TrackPath;
 use monorail_vbi_core::irregularity::measured::parse_csv;
-use monorail_vbi_core::irregularity::Grid as ProfileGrid;
 use monorail_vbi_core::sweep::{Grid, SweepError};
 use monorail_vbi_core::vehicle::{PassengerLoad, VehicleModel};
 use std::path::PathBuf;
@@ -196,10 +196,7 @@ pub fn grid(text: &str) -> bool {
         let (ca, cb) = (a.case(k), b.case(k));
         assert_same("grid point", &ca, &cb, same_case);
         match ca {
-            Ok(c) => assert_eq!(
-                a.case_id(k, &c.input_hash()),
-                b.case_id(k, &c.input_hash())
-            ),
+            Ok(c) => assert_eq!(a.case_id(k, &c.input_hash()), b.case_id(k, &c.input_hash())),
             Err(e) => assert!(
                 matches!(e, SweepError::Point(_)) && e.is_input_error(),
                 "grid point {k}: {e}"

@@ -35,6 +35,11 @@ enum Command {
     /// searched key (e.g. the speed) in which every code limit holds, and
     /// the index governing each boundary (envelope.csv, docs/sweeps.md).
     Envelope(commands::envelope::Args),
+    /// Write a new case: a shipped bridge with a shipped vehicle, commented,
+    /// and the JSON Schemas an editor checks it with (never overwrites).
+    Init(commands::init::Args),
+    /// Print the JSON Schema of a case, vehicle or grid file (schema/).
+    Schema(commands::schema::Args),
     /// Compute the bridge's natural modes (table, or JSON with --json).
     Modes(commands::modes::Args),
     /// Run one coupled train-bridge simulation (summary.json, MCAP log).
@@ -65,6 +70,8 @@ fn main() -> ExitCode {
         Command::Comfort(a) => commands::comfort::run(a),
         Command::Envelope(a) => commands::envelope::run(a),
         Command::Profile(a) => commands::profile::run(a),
+        Command::Init(a) => commands::init::run(a),
+        Command::Schema(a) => commands::schema::run(a),
         Command::Modes(a) => commands::modes::run(a),
         Command::Run(a) => commands::run::run(a),
         Command::Sweep(a) => commands::sweep::run(a),

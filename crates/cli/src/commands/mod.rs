@@ -4,9 +4,11 @@ pub mod check;
 pub mod check_vehicle;
 pub mod comfort;
 pub mod envelope;
+pub mod init;
 pub mod modes;
 pub mod profile;
 pub mod run;
+pub mod schema;
 pub mod sweep;
 
 use monorail_vbi_core as core;

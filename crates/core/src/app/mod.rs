@@ -10,6 +10,8 @@
 //!   coupled solver, a [`job`] turned into a results row.
 //! * [`comfort`]: comfort indices of the columns of a CSV file (`comfort`,
 //!   Python `comfort_csv()`).
+//! * [`input_schema`]: the JSON Schemas of the case, vehicle and grid files
+//!   (`schema`); [`template`]: a new case from a shipped one (`init`).
 //! * [`mcap_example`]: a synthetic MCAP log with every topic, for the
 //!   readers' tests and the write benchmark.
 //!
@@ -20,7 +22,9 @@
 
 pub mod comfort;
 pub mod envelope;
+pub mod input_schema;
 pub mod job;
 pub mod mcap_example;
 pub mod run_log;
 pub mod solver_runner;
+pub mod template;

@@ -229,6 +229,8 @@ impl CaseRunner for SolverRunner {
             )
         });
         let out = run_case(case, opts)?;
-        Ok(summary_row(&out.summary))
+        let mut row = summary_row(&out.summary);
+        row.warnings = out.summary.warnings.clone();
+        Ok(row)
     }
 }

@@ -6,7 +6,7 @@ use crate::modal::{DEFAULT_DAMPING_RATIO, Damping, DampingReference, ModalError}
 use serde::Deserialize;
 
 /// Same damping ratio for every mode.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ConstantDampingSpec {
     /// Modal damping ratio ξ in [0, 1).
@@ -14,7 +14,7 @@ pub struct ConstantDampingSpec {
 }
 
 /// One ratio per retained mode; modes beyond the list take its last value.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PerModeDampingSpec {
     /// Damping ratios in [0, 1), mode 1 first (≥ 1 entry).
@@ -23,7 +23,7 @@ pub struct PerModeDampingSpec {
 
 /// Rayleigh damping C = a₀M + a₁K through two (frequency, ratio) pairs,
 /// seed 000 eqs 10–12.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RayleighDampingSpec {
     /// Ratio at the first frequency.
@@ -39,7 +39,7 @@ pub struct RayleighDampingSpec {
 }
 
 /// Stiffness-proportional damping C = (2ξ/ω) K, seed 002 eq 8.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StiffnessProportionalDampingSpec {
     /// Ratio ξ at the reference frequency.

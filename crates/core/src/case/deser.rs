@@ -191,6 +191,17 @@ macro_rules! tagged_enum {
             }
         }
 
+        impl ::schemars::JsonSchema for $name {
+            fn schema_name() -> ::std::borrow::Cow<'static, str> {
+                stringify!($name).into()
+            }
+
+            fn json_schema(generator: &mut ::schemars::SchemaGenerator) -> ::schemars::Schema {
+                let variants = vec![$( ($key, <$ty as ::schemars::JsonSchema>::json_schema(generator)) ),+];
+                $crate::case::json_schema::tagged_enum_schema($tag, variants)
+            }
+        }
+
         impl<'de> ::serde::Deserialize<'de> for $name {
             fn deserialize<D: ::serde::Deserializer<'de>>(d: D) -> ::std::result::Result<Self, D::Error> {
                 use ::serde::de::Error as _;
@@ -244,12 +255,12 @@ mod tests {
         spans_m: Vec<f64>,
         beam_count: u32,
     }
-    #[derive(Debug, Clone, PartialEq, Deserialize)]
+    #[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
     #[serde(deny_unknown_fields)]
     struct BoxS {
         width_m: f64,
     }
-    #[derive(Debug, Clone, PartialEq, Deserialize)]
+    #[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
     #[serde(deny_unknown_fields)]
     struct Expl {
         area_m2: f64,

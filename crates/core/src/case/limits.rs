@@ -9,7 +9,7 @@ use crate::indices::limits::{IndexKind, Limits};
 use serde::Deserialize;
 
 /// Limits of the bridge, safety and comfort indices (all optional).
-#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LimitsSpec {
     /// n of the vertical deflection limit L/n, L the span (default 800,

@@ -6,7 +6,7 @@ use serde::Deserialize;
 
 /// An isotropic linear-elastic material. Give exactly one of
 /// `shear_modulus_pa` and `poisson_ratio` (G = E / (2 (1 + ν))).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MaterialSpec {
     /// Young's modulus E in Pa (> 0).

@@ -27,6 +27,7 @@ pub mod deser;
 mod error;
 pub mod file_kind;
 pub mod irregularity;
+pub mod json_schema;
 pub mod limits;
 mod load;
 pub mod materials;
@@ -58,7 +59,7 @@ pub const SCHEMA_VERSION: u32 = 1;
 pub const MAX_TITLE_CHARS: usize = 1000;
 
 /// A whole case as written in a TOML file.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CaseSpec {
     /// Format version; `1` (default `1`).
@@ -91,6 +92,7 @@ pub struct CaseSpec {
     pub train: Option<train::TrainSpec>,
     /// The vehicle (one car), inline or resolved from `train.vehicle_file`.
     #[serde(default)]
+    #[schemars(schema_with = "json_schema::case_vehicle")]
     pub vehicle: Option<vehicle::VehicleSpec>,
     /// Running-surface irregularity (default: none).
     #[serde(default)]

@@ -7,7 +7,7 @@ use serde::Deserialize;
 
 /// How many modes the modal reduction keeps. With neither key, 20 modes;
 /// with both, at most `n_modes`, none above `cutoff_hz`.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ModalSpec {
     /// Number of lowest modes to keep (≥ 1).

@@ -5,7 +5,7 @@ use serde::Deserialize;
 
 /// One observation point on a track beam: either a global `x_m`, or a
 /// `span` index with a `fraction` of its length.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PointSpec {
     /// Track beam index (0 = left beam, 1 = right beam).
@@ -23,7 +23,7 @@ pub struct PointSpec {
 
 /// Over which part of the record the car indices (Sperling, ISO 2631,
 /// ΔP/P, tyre forces and lift-off, body-acceleration maxima) are judged.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum CarWindowKind {
     /// While the car is on the bridge: from its front-most tyre reaching the
@@ -52,7 +52,7 @@ fn one() -> u32 {
 }
 
 /// Output settings.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct OutputSpec {
     /// Include the default points: every span's ends, quarter points and

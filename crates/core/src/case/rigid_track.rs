@@ -8,7 +8,7 @@ use super::{CaseError, Validator};
 use serde::Deserialize;
 
 /// A rigid, straight track section.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RigidTrackSpec {
     /// Length of the judged section, m (x = 0 … `length_m`); the run starts

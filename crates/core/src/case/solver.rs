@@ -5,7 +5,7 @@ use super::{CaseError, Validator};
 use serde::Deserialize;
 
 /// How the train is represented.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum Fidelity {
     /// Moving constant forces (the cars' static tyre loads); no interaction.
@@ -33,7 +33,7 @@ impl Fidelity {
 }
 
 /// Time-integration scheme.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum SchemeKind {
     /// Newmark average acceleration (β = ¼, γ = ½).
@@ -66,7 +66,7 @@ fn default_static_step() -> f64 {
 }
 
 /// Solver settings.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SolverSpec {
     /// Vehicle fidelity: "force", "sprung-mass", "multibody" (default) or
@@ -140,7 +140,7 @@ fn default_patch() -> f64 {
 }
 
 /// See [`SolverSpec::tyre_contact`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum TyreContactKind {
     /// Linear springs and dampers that never separate.
@@ -151,7 +151,7 @@ pub enum TyreContactKind {
 }
 
 /// See [`SolverSpec::elimination`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum EliminationKind {
     /// The cheaper of the two.

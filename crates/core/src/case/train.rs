@@ -8,7 +8,7 @@ use crate::vehicle::PassengerLoad;
 use serde::Deserialize;
 
 /// Passenger load case of the cars of a train.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum PassengerLoadSpec {
     /// No passengers.
@@ -35,8 +35,9 @@ impl PassengerLoadSpec {
 }
 
 /// The train: identical cars of `[vehicle]`, uncoupled, at constant speed.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(transform = crate::case::json_schema::add_vehicle_file)]
 pub struct TrainSpec {
     /// Number of cars (default 1).
     #[serde(default = "default_cars")]
@@ -65,7 +66,7 @@ pub struct TrainSpec {
 /// A speed table against the position of the train front (`x_m`, x = 0 at
 /// the start of the first span) or against time (`t_s`); piecewise linear,
 /// constant beyond its ends.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SpeedProfileSpec {
     /// Positions of the train front, m (ascending).

@@ -23,7 +23,7 @@ use nalgebra::{SMatrix, SVector};
 use serde::Deserialize;
 
 /// Consistent or lumped element mass matrices.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum MassMatrix {
     /// Consistent mass from the element shape functions (default).

@@ -14,7 +14,7 @@ use serde::Deserialize;
 pub const MAX_NODES: usize = 200_000;
 
 /// How spans are connected.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum Continuity {
     /// Each span is a separate simply supported girder (default).
@@ -25,7 +25,7 @@ pub enum Continuity {
 }
 
 /// What carries a support line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum SupportKind {
     /// Rigid ground under the bearings.
@@ -36,7 +36,7 @@ pub enum SupportKind {
 
 /// Which end of a simply supported span carries the longitudinally fixed
 /// bearing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum FixedEnd {
     /// The span start (smaller x; default).
@@ -47,7 +47,7 @@ pub enum FixedEnd {
 }
 
 /// Boundary condition at the foot of a pier.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum PierBase {
     /// All six DOFs fixed (default).
@@ -58,7 +58,7 @@ pub enum PierBase {
 }
 
 /// Plan-bracing pattern.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum BracingPattern {
     /// Two crossing diagonals per panel (not connected where they cross;
@@ -71,7 +71,7 @@ pub enum BracingPattern {
 
 /// Coupling of the adjacent ends of two simply supported spans of the same
 /// track beam.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum ExpansionJoints {
     /// The ends are independent (default).

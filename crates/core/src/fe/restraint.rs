@@ -46,6 +46,19 @@ impl<'de> Deserialize<'de> for Restraint {
     }
 }
 
+impl schemars::JsonSchema for Restraint {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Restraint".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "description": "A stiffness (N/m or N·m/rad), or \"rigid\" (an exact constraint) or \"free\" (no connection).",
+            "anyOf": [{ "type": "number" }, { "enum": ["rigid", "free"] }]
+        })
+    }
+}
+
 impl fmt::Display for Restraint {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -25,7 +25,17 @@ use rustfft::num_complex::Complex;
 use std::f64::consts::{PI, SQRT_2};
 
 /// ISO 2631-1 frequency weighting.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    schemars::JsonSchema,
+)]
 pub enum Weighting {
     /// W_k: vertical (z) acceleration, seated/standing/recumbent, for
     /// health, comfort and perception (ISO 2631-1 Table 1).

@@ -47,7 +47,17 @@ pub use sperling::SperlingIndex;
 
 /// Direction of a car-body acceleration, which selects the Sperling
 /// frequency correction F(f) and the ISO 2631-1 weighting.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Hash,
+    serde::Serialize,
+    serde::Deserialize,
+    schemars::JsonSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum Direction {
     /// Vertical (z): Sperling vertical F(f), ISO 2631-1 W_k.

@@ -10,7 +10,7 @@ use super::synthesis::OneSidedPsd;
 use serde::Deserialize;
 
 /// ISO 8608 road class (geometric mean of the class's G_d(n0)).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
 pub enum IsoClass {
     /// G_d(n0) = 16e-6 m³ (very good).
     A,

@@ -16,7 +16,7 @@ use serde::Deserialize;
 use std::f64::consts::TAU;
 
 /// Frequency variable of the Lee–Kim formula.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 pub enum FrequencyUnit {
     /// Ω in cycle/m and S in cm²/(cycle/m) (seed 003, the default).
     #[default]

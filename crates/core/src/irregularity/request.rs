@@ -10,7 +10,7 @@ use serde::Deserialize;
 use std::path::PathBuf;
 
 /// How random samples are drawn from a spectrum.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum SamplingMethod {
     /// Trigonometric series with random phases (seed 003 §2.4): a continuous
@@ -34,7 +34,7 @@ impl SamplingMethod {
 
 /// Whether the left and right paths of a family are independent samples or
 /// the same sample.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum LeftRight {
     /// Independent samples of the same spectrum on the left and right paths.

@@ -292,34 +292,8 @@ impl<'p> Runner<'p> {
         let statics = static_reference(p, p.case.spec().solver.static_step_m)?;
         let unilateral =
             p.case.spec().solver.tyre_contact == crate::case::solver::TyreContactKind::Unilateral;
-        for car in &rec.car_series {
-            let mut tensile = 0;
-            let mut worst: Option<(f64, &str)> = None;
-            for (j, f) in car.tyre_force_n.iter().enumerate() {
-                if let Some(min) = f.iter().cloned().reduce(f64::min)
-                    && min <= 0.0
-                {
-                    tensile += 1;
-                    if worst.is_none_or(|(w, _)| min < w) {
-                        worst = Some((min, &car.tyre_names[j]));
-                    }
-                }
-            }
-            if let Some((min, name)) = worst {
-                warnings.push(if unilateral {
-                    format!(
-                        "{}: {tensile} of {} tyres lift off at some time (e.g. {name}; solver.tyre_contact = \"unilateral\")",
-                        car.name,
-                        car.tyre_names.len()
-                    )
-                } else {
-                    format!(
-                        "{}: {tensile} of {} tyre forces become tensile (lowest {min:.0} N, tyre {name}): those tyres would lift off; the linear contact model keeps them attached (solver.tyre_contact = \"unilateral\" lets them lift off)",
-                        car.name,
-                        car.tyre_names.len()
-                    )
-                });
-            }
+        if let Some(w) = tyre_warning(&rec.car_series, unilateral) {
+            warnings.push(w);
         }
         Ok(RunResult {
             time_s: rec.time_s,
@@ -342,4 +316,49 @@ impl<'p> Runner<'p> {
 /// (for streaming logs).
 pub fn run(p: &Prepared, sink: Option<&mut dyn FrameSink>) -> Result<RunResult, Error> {
     Runner::new(p)?.run(sink)
+}
+
+/// Where the tyre-force warning is explained.
+pub const TYRE_WARNING_DOC: &str = "docs/outputs.md, \"Warnings\"";
+
+/// One warning for the whole train when tyre forces reach 0 (unilateral
+/// tyres: lift-off) or become tensile (linear tyres): how many cars, the
+/// most tyres of one car, the lowest force and where; `None` when no tyre
+/// does. One line however many cars (the shipped cases' guide tyres pull on
+/// every car).
+fn tyre_warning(cars: &[CarSeries], unilateral: bool) -> Option<String> {
+    let mut n_cars = 0;
+    let mut most = (0, 0);
+    let mut worst: Option<(f64, &str, &str)> = None;
+    for car in cars {
+        let mut tensile = 0;
+        for (j, f) in car.tyre_force_n.iter().enumerate() {
+            if let Some(min) = f.iter().cloned().reduce(f64::min)
+                && min <= 0.0
+            {
+                tensile += 1;
+                if worst.is_none_or(|(w, _, _)| min < w) {
+                    worst = Some((min, &car.name, &car.tyre_names[j]));
+                }
+            }
+        }
+        if tensile > 0 {
+            n_cars += 1;
+            if tensile > most.0 {
+                most = (tensile, car.tyre_names.len());
+            }
+        }
+    }
+    let (min, car, tyre) = worst?;
+    let (tyres, of) = most;
+    let total = cars.len();
+    Some(if unilateral {
+        format!(
+            "tyres lift off at some time on {n_cars} of {total} cars (up to {tyres} of {of} tyres of a car, e.g. {car} {tyre}; solver.tyre_contact = \"unilateral\"; {TYRE_WARNING_DOC})"
+        )
+    } else {
+        format!(
+            "tyre forces become tensile on {n_cars} of {total} cars (up to {tyres} of {of} tyres of a car; lowest {min:.0} N, {car} tyre {tyre}): those tyres would lift off; the linear contact model keeps them attached (solver.tyre_contact = \"unilateral\" lets them lift off; {TYRE_WARNING_DOC})"
+        )
+    })
 }

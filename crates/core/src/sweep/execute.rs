@@ -33,6 +33,8 @@ struct State {
     resumed: Vec<bool>,
     elapsed_s: Vec<Option<f64>>,
     errors: HashMap<usize, String>,
+    /// Per shard position: the warnings of the case's run.
+    case_warnings: HashMap<usize, Vec<String>>,
     warnings: Vec<String>,
     warned_columns: HashSet<String>,
     last_manifest: Instant,
@@ -110,6 +112,7 @@ impl Context<'_> {
                 elapsed_s: st.elapsed_s[p],
                 mcap,
                 error: st.errors.get(&p).map(String::as_str),
+                warnings: st.case_warnings.get(&p).map_or(&[], Vec::as_slice),
             }
         };
         let m = Manifest {
@@ -288,6 +291,7 @@ pub fn run(
         resumed: vec![false; in_shard],
         elapsed_s: vec![None; in_shard],
         errors: HashMap::new(),
+        case_warnings: HashMap::new(),
         warnings: plan.rejected_warning(grid).into_iter().collect(),
         warned_columns: HashSet::new(),
         last_manifest: Instant::now(),
@@ -332,6 +336,11 @@ pub fn run(
                     Some(msg) => st.errors.insert(p, msg),
                     None => st.errors.remove(&p),
                 };
+                if e.row.warnings.is_empty() {
+                    st.case_warnings.remove(&p);
+                } else {
+                    st.case_warnings.insert(p, e.row.warnings);
+                }
             }
         }
     }
@@ -397,6 +406,9 @@ pub fn run(
         st.elapsed_s[p] = Some(entry.elapsed_s);
         if let Some(msg) = &entry.error {
             st.errors.insert(p, msg.clone());
+        }
+        if !entry.row.warnings.is_empty() {
+            st.case_warnings.insert(p, entry.row.warnings.clone());
         }
         warn_unannounced(
             &announced,

@@ -38,9 +38,9 @@ pub(crate) type Rejected<'a, T> = dyn Fn(usize, &InvalidPoint) -> Result<T, Swee
 pub const GRID_SCHEMA_VERSION: u32 = 1;
 
 /// The grid file as written.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-struct GridSpec {
+pub(crate) struct GridSpec {
     /// Format version; `1` (default `1`).
     #[serde(default = "default_schema_version")]
     schema_version: u32,
@@ -52,6 +52,7 @@ struct GridSpec {
     #[serde(default)]
     base_case: Option<String>,
     /// The axes: dotted key path → list of values or range table.
+    #[schemars(schema_with = "axes_schema")]
     axes: toml::Table,
     /// Groups of axes that vary together (default none).
     #[serde(default)]
@@ -64,6 +65,49 @@ struct GridSpec {
 
 fn default_schema_version() -> u32 {
     GRID_SCHEMA_VERSION
+}
+
+/// The schema of `[axes]` (`app::input_schema`): a tree of key paths
+/// (dotted keys are nested tables) whose leaves are lists of values or
+/// range tables. Looser than the grid's checks: the key paths and values
+/// are not checked against the case.
+fn axes_schema(generator: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    let path = generator.settings().definitions_path.to_string();
+    let r = |name: &str| serde_json::json!({ "$ref": format!("#{path}/{name}") });
+    let defs = generator.definitions_mut();
+    defs.insert(
+        "AxisRange".into(),
+        serde_json::json!({
+            "description": "A range of values: { start, stop, step }, { start, stop, count }, { start, count } or { start, count, step } (docs/sweeps.md).",
+            "type": "object",
+            "properties": {
+                "start": { "type": "number" },
+                "stop": { "type": "number" },
+                "step": { "type": "number" },
+                "count": { "type": "integer", "minimum": 1 }
+            },
+            "required": ["start"],
+            "additionalProperties": false
+        }),
+    );
+    defs.insert(
+        "AxisTree".into(),
+        serde_json::json!({
+            "description": "Key paths of the case (dotted keys; an index quoted: bridge.\"spans_m[0]\") to the values of an axis: a list (at least one value) or a range.",
+            "type": "object",
+            "minProperties": 1,
+            "additionalProperties": {
+                "anyOf": [
+                    { "type": "array", "minItems": 1 },
+                    r("AxisRange"),
+                    r("AxisTree")
+                ]
+            }
+        }),
+    );
+    let mut s = schemars::Schema::default();
+    s.insert("$ref".into(), r("AxisTree")["$ref"].clone());
+    s
 }
 
 /// One axis: a key of the case and the values it takes.

@@ -106,6 +106,11 @@ impl Entry {
         m.insert("elapsed_s".into(), json!(self.elapsed_s));
         m.insert("names".into(), json!(names));
         m.insert("values".into(), Value::Array(values));
+        // Only when there are any: a journal of warning-free cases reads as
+        // before.
+        if !self.row.warnings.is_empty() {
+            m.insert("warnings".into(), json!(self.row.warnings));
+        }
         let mut line = Value::Object(m).to_string();
         line.push('\n');
         line
@@ -126,6 +131,13 @@ impl Entry {
         let mut row = CaseRow::new();
         for (n, x) in names.iter().zip(values) {
             row.push(n.as_str()?, decode_value(x)?);
+        }
+        if let Some(w) = v.get("warnings") {
+            row.warnings = w
+                .as_array()?
+                .iter()
+                .map(|x| x.as_str().map(str::to_string))
+                .collect::<Option<_>>()?;
         }
         Some(Entry {
             index: usize::try_from(v.get("index")?.as_u64()?).ok()?,

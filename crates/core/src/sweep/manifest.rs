@@ -66,6 +66,9 @@ pub(crate) struct ManifestCase<'a> {
     /// Path of the MCAP file relative to the output directory.
     pub mcap: Option<String>,
     pub error: Option<&'a str>,
+    /// The run's warnings (none: the key is left out).
+    #[serde(skip_serializing_if = "<[String]>::is_empty")]
+    pub warnings: &'a [String],
 }
 
 /// `t` as an RFC 3339 UTC timestamp with seconds (`2026-05-01T12:00:00Z`).

@@ -96,6 +96,9 @@ impl<T: Into<RowValue>> From<Option<T>> for RowValue {
 pub struct CaseRow {
     /// The columns in the runner's order.
     pub columns: Vec<(String, RowValue)>,
+    /// The run's warnings (`summary.json`'s `warnings`): not a column, they
+    /// go into the manifest's entry of the case.
+    pub warnings: Vec<String>,
 }
 
 impl CaseRow {

@@ -4,7 +4,9 @@ use nalgebra::{DMatrix, Matrix3xX};
 use serde::Deserialize;
 
 /// The name of one rigid-body degree of freedom.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum DofName {
     /// Longitudinal translation.

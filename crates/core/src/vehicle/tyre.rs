@@ -5,7 +5,7 @@ use nalgebra::DVector;
 use serde::Deserialize;
 
 /// Which surface of the track beam a tyre runs on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum TyreKind {
     /// Running (walking, traveling) tyre on the top surface: vertical.

@@ -10,7 +10,7 @@ use serde::Deserialize;
 /// The bearings under every track-beam end: six components in global axes
 /// between a point below the beam's shear centre and the seat (pier cap or
 /// ground).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BearingSpec {
     /// Longitudinal (x) at the fixed bearing, N/m (default `"rigid"`).
@@ -99,7 +99,7 @@ impl BearingSpec {
 
 /// Piers: one vertical column per pier support line, on the bridge centre
 /// line (y = 0), carrying a rigid cap on which the bearings sit.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PiersSpec {
     /// Column height in m (base to the underside of the cap): one value for
@@ -126,7 +126,7 @@ pub struct PiersSpec {
 
 /// Cross-beams connecting the two track beams at given positions of every
 /// span (or of the listed spans).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CrossBeamSpec {
     /// Section of the cross-beam (its local z is vertical, its width_m
@@ -149,7 +149,7 @@ pub struct CrossBeamSpec {
 /// which is what a diaphragm ensures, so only its mass is added), or a
 /// segment of the beam `thickness_m` long with its own `section` (the solid
 /// section where the diaphragm fills a hollow beam: stiffness and mass).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DiaphragmSpec {
     /// Positions as fractions of the span length, each in [0, 1].
@@ -173,7 +173,7 @@ pub struct DiaphragmSpec {
 }
 
 /// Plan bracing between the two track beams: diagonals over equal panels.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BracingSpec {
     /// Section of the diagonals (and struts).
@@ -198,7 +198,7 @@ pub struct BracingSpec {
 /// section, bearings, piers, cross-beams, diaphragms, bracing, expansion
 /// joints) and stand on the same end piers; indices judge only the spans of
 /// `spans_m`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ApproachSpec {
     /// Modelled spans at each end (0 to 10; 0 = none).
@@ -214,7 +214,7 @@ fn abutment() -> SupportKind {
 }
 
 /// The bridge: spans, track beams and what supports them.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BridgeSpec {
     /// Span lengths in m, bearing to bearing, in x order (≥ 1 span).

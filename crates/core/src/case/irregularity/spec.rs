@@ -7,7 +7,7 @@ use crate::irregularity::{LeftRight, Sampling, SamplingMethod, TrackPath};
 use serde::Deserialize;
 
 /// `kind = "none"`: no keys.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct NoneSpec {}
 
@@ -56,7 +56,7 @@ macro_rules! random_spec {
         pub struct $name:ident { $( $(#[$fmeta:meta])* pub $field:ident : $ty:ty, )* }
     ) => {
         $(#[$meta])*
-        #[derive(Debug, Clone, PartialEq, Deserialize)]
+        #[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
         #[serde(deny_unknown_fields)]
         pub struct $name {
             $( $(#[$fmeta])* pub $field: $ty, )*
@@ -158,7 +158,7 @@ fn default_aar_k() -> f64 {
 
 /// Lee–Kim coefficients of one tyre family; omitted keys take the seed's
 /// value for that family.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LeeKimCoefficientsSpec {
     /// α, cm²·(unit of Ω)^(n−1).
@@ -195,7 +195,7 @@ random_spec! {
 
 /// `kind = "measured"`: a profile read from CSV (columns `x_m` and one or
 /// more path names, values in metres).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MeasuredSpec {
     /// CSV file, relative to the case file (made absolute by the loader).

@@ -4,7 +4,7 @@ use serde::Deserialize;
 
 /// A section given by its properties about its principal axes through the
 /// shear centre (taken as the centroid: doubly symmetric sections).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ExplicitSectionSpec {
     /// Name of the material (under `[materials]`).
@@ -55,7 +55,7 @@ pub struct ExplicitSectionSpec {
 
 /// A hollow rectangular (box) section with two webs; properties computed
 /// (Bredt–Batho torsion on the wall mid-line).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BoxSectionSpec {
     /// Name of the material.
@@ -76,7 +76,7 @@ pub struct BoxSectionSpec {
 }
 
 /// A solid rectangle (piers, cross-beams).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RectangleSectionSpec {
     /// Name of the material.

@@ -11,7 +11,7 @@ pub const SEED003_STANDARD_PASSENGERS_KG: f64 = 7550.0;
 pub const SEED003_OVERLOAD_PASSENGERS_KG: f64 = 10550.0;
 
 /// One car: bodies, suspension elements, tyres.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleSpec {
     /// Name shown in summaries.
@@ -42,7 +42,7 @@ fn default_car_body() -> String {
 }
 
 /// Added passenger masses of the load cases, kg.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PassengersSpec {
     /// Standard load (default 7550 kg, seed 003 §3.3).
@@ -70,7 +70,7 @@ impl Default for PassengersSpec {
 }
 
 /// A rigid body (car body or bogie frame).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BodySpec {
     /// Mass, kg.
@@ -87,7 +87,7 @@ pub struct BodySpec {
 }
 
 /// Moments of inertia about the centre of gravity, kg·m².
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct InertiaSpec {
     /// About x (roll).
@@ -114,7 +114,7 @@ crate::tagged_enum! {
 
 /// An element acting along the car axes at one attachment point shared by
 /// both bodies (air spring, traction link).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BushingSpec {
     /// Name (default `<kind>_<index>`); a mirrored pair gets `_left` and
@@ -137,7 +137,7 @@ pub struct BushingSpec {
 }
 
 /// Per-axis values (default 0 each).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct AxesSpec {
     /// Along x (longitudinal).
@@ -159,7 +159,7 @@ impl AxesSpec {
 }
 
 /// An element acting along the line between two attachment points.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct AxialSpec {
     /// Name (default `<kind>_<index>`); a mirrored pair gets `_left` and
@@ -184,7 +184,7 @@ pub struct AxialSpec {
 }
 
 /// A tyre (or a family of tyres, with the mirror and repeat helpers).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TyreSpec {
     /// Name (default `<kind>_<index>`); copies get `_1`, `_2`, … for the
