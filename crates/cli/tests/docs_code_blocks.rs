@@ -11,8 +11,8 @@
 //!   and the outputs, not the physics, which other tests check). A block
 //!   with no such command, or one that cannot run here (a cluster job), is
 //!   preceded by `<!-- no-run: why -->`;
-//! - `python` blocks run in pytest (`tests/python/test_docs.py`) in the
-//!   wheel's environment;
+//! - `python` blocks are not run yet (they need the wheel's environment and
+//!   minutes of runs: a pytest over them is still to be written);
 //! - `text` blocks and blocks without a language (output samples, command
 //!   synopses) are prose.
 //!
@@ -243,7 +243,7 @@ fn every_code_block_of_the_docs_runs() {
                     Err("<!-- no-run --> needs its reason: <!-- no-run: why -->".into())
                 }
                 ("sh" | "bash" | "console", None) => run_shell(&b, dir.path()),
-                // tests/python/test_docs.py runs them.
+                // Not run yet (see the module docs).
                 ("python", _) => continue,
                 (other, _) => Err(format!(
                     "unknown block language `{other}`: use toml, json, sh, python or text"

@@ -41,8 +41,9 @@ fn warnings_of(o: &Output) -> Vec<String> {
 fn shipped_cases_warn_only_as_documented() {
     let d = tempfile::tempdir().unwrap();
     let short = ["--set", "train.cars=1", "--set", "modal.n_modes=20"];
-    // (case, shortened, expected warnings)
-    let cases: [(&str, bool, &[(&str, &str)]); 5] = [
+    // (case, shortened, expected warnings as (start, end))
+    type Expected<'a> = &'a [(&'a str, &'a str)];
+    let cases: [(&str, bool, Expected); 5] = [
         ("chongqing-pc-22m.toml", true, &[TENSILE]),
         ("wuhu-composite-28.71m.toml", true, &[TENSILE]),
         ("seed004-car-alone.toml", false, &[]),

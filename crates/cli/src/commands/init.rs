@@ -24,13 +24,13 @@ pub enum BridgeArg {
 pub enum VehicleArg {
     /// Double-axle car, 15 DOF (seed 001).
     #[value(name = "seed001_double_axle_15dof")]
-    DoubleAxle15Dof,
+    Seed001DoubleAxle15,
     /// Double-axle car, 18 DOF (seed 000's DOF set).
     #[value(name = "seed000_double_axle_18dof")]
-    DoubleAxle18Dof,
+    Seed000DoubleAxle18,
     /// Single-axle car, 13 DOF (seed 003).
     #[value(name = "seed003_single_axle_13dof")]
-    SingleAxle13Dof,
+    Seed003SingleAxle13,
 }
 
 /// Arguments of `init`.
@@ -58,9 +58,9 @@ pub fn run(args: Args) -> super::CliResult {
     };
     let vehicle = match args.vehicle {
         None => bridge.shipped_vehicle(),
-        Some(VehicleArg::DoubleAxle15Dof) => TemplateVehicle::DoubleAxle15Dof,
-        Some(VehicleArg::DoubleAxle18Dof) => TemplateVehicle::DoubleAxle18Dof,
-        Some(VehicleArg::SingleAxle13Dof) => TemplateVehicle::SingleAxle13Dof,
+        Some(VehicleArg::Seed001DoubleAxle15) => TemplateVehicle::Seed001DoubleAxle15,
+        Some(VehicleArg::Seed000DoubleAxle18) => TemplateVehicle::Seed000DoubleAxle18,
+        Some(VehicleArg::Seed003SingleAxle13) => TemplateVehicle::Seed003SingleAxle13,
     };
     let command = format!(
         "monorail-vbi init --bridge {} --vehicle {}",

@@ -30,11 +30,11 @@ pub enum TemplateBridge {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TemplateVehicle {
     /// `cases/vehicles/seed001_double_axle_15dof.toml`.
-    DoubleAxle15Dof,
+    Seed001DoubleAxle15,
     /// `cases/vehicles/seed000_double_axle_18dof.toml`.
-    DoubleAxle18Dof,
+    Seed000DoubleAxle18,
     /// `cases/vehicles/seed003_single_axle_13dof.toml`.
-    SingleAxle13Dof,
+    Seed003SingleAxle13,
 }
 
 impl TemplateBridge {
@@ -74,8 +74,8 @@ impl TemplateBridge {
     /// The vehicle its shipped case runs.
     pub fn shipped_vehicle(self) -> TemplateVehicle {
         match self {
-            TemplateBridge::Chongqing => TemplateVehicle::DoubleAxle15Dof,
-            TemplateBridge::Wuhu | TemplateBridge::Rigid => TemplateVehicle::SingleAxle13Dof,
+            TemplateBridge::Chongqing => TemplateVehicle::Seed001DoubleAxle15,
+            TemplateBridge::Wuhu | TemplateBridge::Rigid => TemplateVehicle::Seed003SingleAxle13,
         }
     }
 }
@@ -83,29 +83,29 @@ impl TemplateBridge {
 impl TemplateVehicle {
     /// Every vehicle.
     pub const ALL: [TemplateVehicle; 3] = [
-        TemplateVehicle::DoubleAxle15Dof,
-        TemplateVehicle::DoubleAxle18Dof,
-        TemplateVehicle::SingleAxle13Dof,
+        TemplateVehicle::Seed001DoubleAxle15,
+        TemplateVehicle::Seed000DoubleAxle18,
+        TemplateVehicle::Seed003SingleAxle13,
     ];
 
     /// The name on the command line: the shipped file's stem.
     pub fn name(self) -> &'static str {
         match self {
-            TemplateVehicle::DoubleAxle15Dof => "seed001_double_axle_15dof",
-            TemplateVehicle::DoubleAxle18Dof => "seed000_double_axle_18dof",
-            TemplateVehicle::SingleAxle13Dof => "seed003_single_axle_13dof",
+            TemplateVehicle::Seed001DoubleAxle15 => "seed001_double_axle_15dof",
+            TemplateVehicle::Seed000DoubleAxle18 => "seed000_double_axle_18dof",
+            TemplateVehicle::Seed003SingleAxle13 => "seed003_single_axle_13dof",
         }
     }
 
     fn text(self) -> &'static str {
         match self {
-            TemplateVehicle::DoubleAxle15Dof => {
+            TemplateVehicle::Seed001DoubleAxle15 => {
                 include_str!("../../../../cases/vehicles/seed001_double_axle_15dof.toml")
             }
-            TemplateVehicle::DoubleAxle18Dof => {
+            TemplateVehicle::Seed000DoubleAxle18 => {
                 include_str!("../../../../cases/vehicles/seed000_double_axle_18dof.toml")
             }
-            TemplateVehicle::SingleAxle13Dof => {
+            TemplateVehicle::Seed003SingleAxle13 => {
                 include_str!("../../../../cases/vehicles/seed003_single_axle_13dof.toml")
             }
         }
