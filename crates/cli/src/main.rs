@@ -38,6 +38,11 @@ enum Command {
     /// Write the time histories of an MCAP log as CSV files, one per topic
     /// (t_s, then every field with its unit).
     Export(commands::export::Args),
+    /// Write a new case: a shipped bridge with a shipped vehicle, commented,
+    /// and the JSON Schemas an editor checks it with (never overwrites).
+    Init(commands::init::Args),
+    /// Print the JSON Schema of a case, vehicle or grid file (schema/).
+    Schema(commands::schema::Args),
     /// Compute the bridge's natural modes (table, or JSON with --json).
     Modes(commands::modes::Args),
     /// Run one coupled train-bridge simulation (summary.json, MCAP log).
@@ -69,6 +74,8 @@ fn main() -> ExitCode {
         Command::Envelope(a) => commands::envelope::run(a),
         Command::Export(a) => commands::export::run(a),
         Command::Profile(a) => commands::profile::run(a),
+        Command::Init(a) => commands::init::run(a),
+        Command::Schema(a) => commands::schema::run(a),
         Command::Modes(a) => commands::modes::run(a),
         Command::Run(a) => commands::run::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
