@@ -3,7 +3,7 @@ figure: for each variant, its passing intervals of the searched key as
 bars, each upper boundary labelled with the index that governs it.
 
     python scripts/figures/envelope.py OUT_DIR/envelope.csv FIGURE.svg \
-        [--group AXIS] [--label "speed (km/h)"]
+        [--group AXIS] [--label "speed (km/h)"] [--range LO HI] [--axes AXIS ...]
 
 Variants are drawn one per row, grouped by `--group` (an axis column,
 e.g. `bridge.piers.heights_m`) when given. Needs matplotlib (not a
@@ -21,6 +21,9 @@ def main(argv=None):
     ap.add_argument("--group", help="axis column that groups the variants")
     ap.add_argument("--label", default=None, help="x axis label (default: the searched key)")
     ap.add_argument("--title", default=None)
+    ap.add_argument("--range", nargs=2, type=float, metavar=("LO", "HI"),
+                    help="the searched range (drawn in full, failing parts in red)")
+    ap.add_argument("--axes", nargs="+", help="axis columns that name a variant (default: all)")
     a = ap.parse_args(argv)
 
     import matplotlib
@@ -35,7 +38,7 @@ def main(argv=None):
     fixed = ["variant", "interval", "from", "from_governing", "to", "to_governing",
              "to_failing_value", "to_margin", "runs", "samples", "criterion", "confidence",
              "status", "error"]
-    axes = [c for c in rows[0] if c not in fixed]
+    axes = a.axes or [c for c in rows[0] if c not in fixed]
     variants = {}
     for r in rows:
         variants.setdefault(int(r["variant"]), []).append(r)
@@ -47,7 +50,11 @@ def main(argv=None):
     fig, ax = plt.subplots(figsize=(9, 0.6 * len(order) + 1.6))
     lo = min(float(r["from"]) for r in rows if r["from"])
     hi = max(float(r["to"]) for r in rows if r["to"])
+    if a.range:
+        lo, hi = a.range
     for y, v in enumerate(order):
+        if a.range:
+            ax.barh(y, hi - lo, left=lo, height=0.5, color="tab:red", alpha=0.25)
         for r in variants[v]:
             if r["status"] != "ok":
                 ax.text(lo, y, f"  {r['status']}", va="center", fontsize=8, color="crimson")

@@ -37,7 +37,7 @@ pub enum VehicleArg {
 #[derive(clap::Args)]
 pub struct Args {
     /// Directory of the new case (created if missing; default the current
-    /// one). Writes case.toml, vehicles/<vehicle>.toml, case.schema.json
+    /// one). Writes case.toml, `vehicles/<vehicle>.toml`, case.schema.json
     /// and vehicle.schema.json there, and nothing if any exists.
     #[arg(default_value = ".")]
     pub dir: PathBuf,
