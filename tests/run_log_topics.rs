@@ -105,16 +105,7 @@ fn bridge_points_carry_the_recorded_histories_with_the_bending_rotation() {
         assert_eq!(list.len(), r.time_s.len(), "{topic}: every sample");
         for (t, m) in list {
             let i = at[t];
-            for (field, series) in [
-                ("disp_vertical_m", &s.disp_vertical_m),
-                ("disp_lateral_m", &s.disp_lateral_m),
-                ("torsion_rad", &s.torsion_rad),
-                ("rotation_rad", &s.rotation_rad),
-                ("vel_vertical_mps", &s.vel_vertical_mps),
-                ("vel_lateral_mps", &s.vel_lateral_mps),
-                ("acc_vertical_mps2", &s.acc_vertical_mps2),
-                ("acc_lateral_mps2", &s.acc_lateral_mps2),
-            ] {
+            for (field, series) in s.named() {
                 assert_eq!(
                     m[field].as_f64(),
                     Some(series[i]),

@@ -286,16 +286,7 @@ pub fn run_dict<'py>(py: Python<'py>, out: &RunOutput) -> PyResult<Bound<'py, Py
         pd.set_item("x_m", p.x_m)?;
         pd.set_item("span_length_m", p.span_length_m)?;
         pd.set_item("role", role_name(p.role))?;
-        for (key, v) in [
-            ("disp_vertical_m", &s.disp_vertical_m),
-            ("disp_lateral_m", &s.disp_lateral_m),
-            ("torsion_rad", &s.torsion_rad),
-            ("rotation_rad", &s.rotation_rad),
-            ("vel_vertical_mps", &s.vel_vertical_mps),
-            ("vel_lateral_mps", &s.vel_lateral_mps),
-            ("acc_vertical_mps2", &s.acc_vertical_mps2),
-            ("acc_lateral_mps2", &s.acc_lateral_mps2),
-        ] {
+        for (key, v) in s.named() {
             pd.set_item(key, PyArray1::from_slice(py, v))?;
         }
         points.append(pd)?;

@@ -5,6 +5,7 @@
 use crate::errors::CoreError;
 use crate::grid::PyGrid;
 use monorail_vbi_core::app::envelope::{self, EvaluationJournal, Search};
+use monorail_vbi_core::sweep::SweepError;
 use monorail_vbi_core::sweep::envelope::SearchRange;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -34,23 +35,23 @@ pub fn sweep_envelope(
     let range = SearchRange::with_defaults(lo, hi, step, tolerance)
         .map_err(|e| PyValueError::new_err(format!("search {key} over {lo}..{hi}: {e}")))?;
     let g = &grid.inner;
-    let run = || -> Result<String, CoreError> {
-        let search = Search::checked(g, key, range, quantile, confidence)
-            .map_err(monorail_vbi_core::Error::from)?;
+    let run = || -> Result<String, SweepError> {
+        let search = Search::checked(g, key, range, quantile, confidence)?;
         let journal = match &out {
-            Some(dir) => Some(
-                EvaluationJournal::open(dir, &search.journal_header(g), resume)
-                    .map_err(monorail_vbi_core::Error::from)?,
-            ),
+            Some(dir) => Some(EvaluationJournal::open(
+                dir,
+                &search.journal_header(g),
+                resume,
+            )?),
             None => None,
         };
-        let variants = envelope::envelopes(g, &search, jobs, journal.as_ref())
-            .map_err(monorail_vbi_core::Error::from)?;
+        let variants = envelope::envelopes(g, &search, jobs, journal.as_ref())?;
         if let Some(dir) = &out {
-            envelope::write(dir, g, &search, &variants).map_err(monorail_vbi_core::Error::from)?;
+            envelope::write(dir, g, &search, &variants)?;
         }
         let rows = envelope::json_rows(g, &search, &variants);
         Ok(serde_json::json!({"columns": envelope::header(g), "rows": rows}).to_string())
     };
-    py.detach(run).map_err(PyErr::from)
+    py.detach(run)
+        .map_err(|e| PyErr::from(CoreError::from(monorail_vbi_core::Error::from(e))))
 }

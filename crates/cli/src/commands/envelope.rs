@@ -114,19 +114,16 @@ pub fn run(args: Args) -> super::CliResult {
         h.extend(["passing intervals".to_string(), "runs".to_string()]);
         h
     }];
-    let over = grid.statistics_over();
     for v in &variants {
         let mut r = vec![v.variant.index.to_string()];
         r.extend(
-            grid.axes()
-                .iter()
-                .zip(grid.point(v.variant.points[0]))
-                .filter(|(a, _)| !over.contains(&a.key))
-                .map(|(_, x)| toml_text(x)),
+            envelope::variant_values(&grid, v.variant.points[0])
+                .into_iter()
+                .map(toml_text),
         );
-        match &v.envelope {
-            Err(e) => r.extend([format!("failed: {e}"), String::new()]),
-            Ok(env) => {
+        match (&v.envelope, v.runs()) {
+            (Err(e), _) => r.extend([format!("failed: {e}"), String::new()]),
+            (Ok(env), runs) => {
                 let iv: Vec<String> = env
                     .intervals
                     .iter()
@@ -137,7 +134,7 @@ pub fn run(args: Args) -> super::CliResult {
                 } else {
                     iv.join("; ")
                 });
-                r.push((env.runs() * v.variant.points.len()).to_string());
+                r.push(runs.unwrap_or_default().to_string());
             }
         }
         rows.push(r);

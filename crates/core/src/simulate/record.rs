@@ -182,6 +182,24 @@ pub struct PointSeries {
     pub acc_lateral_mps2: Vec<f64>,
 }
 
+impl PointSeries {
+    /// Every history with its name, in one order: the names are the MCAP
+    /// fields and the Python `Point` arrays (docs/outputs.md, *One name per
+    /// quantity*).
+    pub fn named(&self) -> [(&'static str, &[f64]); 8] {
+        [
+            ("disp_vertical_m", &self.disp_vertical_m),
+            ("disp_lateral_m", &self.disp_lateral_m),
+            ("torsion_rad", &self.torsion_rad),
+            ("rotation_rad", &self.rotation_rad),
+            ("vel_vertical_mps", &self.vel_vertical_mps),
+            ("vel_lateral_mps", &self.vel_lateral_mps),
+            ("acc_vertical_mps2", &self.acc_vertical_mps2),
+            ("acc_lateral_mps2", &self.acc_lateral_mps2),
+        ]
+    }
+}
+
 /// A point of a car body where accelerations are read.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyProbe {

@@ -17,7 +17,9 @@ pub use journal::{ENVELOPE_JOURNAL, ENVELOPE_LOCK, EvaluationJournal};
 
 use crate::case::{Case, CaseError, Validator};
 use crate::sweep::RowValue;
-use crate::sweep::envelope::{Boundary, Criterion, Envelope, Evaluation, SearchRange, search};
+use crate::sweep::envelope::{
+    Boundary, Criterion, CriterionError, Envelope, Evaluation, SearchRange, search,
+};
 use crate::sweep::results::{Cell, ResultsWriter};
 use crate::sweep::{Grid, SweepError};
 use rayon::prelude::*;
@@ -40,6 +42,17 @@ pub struct VariantEnvelope {
     /// The search, or why a run of it failed (a diverging run stops the
     /// variant's search; the other variants go on).
     pub envelope: Result<Envelope, String>,
+}
+
+impl VariantEnvelope {
+    /// Coupled runs the search used: evaluations × samples (`None` when a
+    /// run failed).
+    pub fn runs(&self) -> Option<usize> {
+        self.envelope
+            .as_ref()
+            .ok()
+            .map(|e| e.runs() * self.variant.points.len())
+    }
 }
 
 /// A search checked against its grid ([`Search::checked`]): what
@@ -100,16 +113,16 @@ impl Search {
             }
         };
         let criterion = criterion.checked(n).map_err(|e| {
-            let (flag, x) = match (confidence, &e) {
-                (Some(c), crate::sweep::envelope::CriterionError::TooFewSamples { .. }) => {
-                    ("--confidence", c)
-                }
-                (Some(c), crate::sweep::envelope::CriterionError::Level { what, .. })
-                    if *what == "confidence" =>
-                {
-                    ("--confidence", c)
-                }
-                _ => ("--quantile", quantile.unwrap_or(DEFAULT_QUANTILE)),
+            // A bad quantile level is --quantile's; the rest is --confidence's.
+            let (flag, x) = match (&e, confidence) {
+                (
+                    CriterionError::Level {
+                        what: "quantile", ..
+                    },
+                    _,
+                )
+                | (_, None) => ("--quantile", quantile.unwrap_or(DEFAULT_QUANTILE)),
+                (_, Some(c)) => ("--confidence", c),
             };
             SweepError::from(v.error(flag, x, e.to_string()))
         })?;
@@ -138,18 +151,15 @@ impl Search {
 /// The variants of `grid`: groups of points sharing every axis but the
 /// sample axes, in order of their first point.
 pub fn variants(grid: &Grid) -> Vec<Variant> {
-    let over = grid.statistics_over();
-    let keep: Vec<usize> = (0..grid.axes().len())
-        .filter(|&i| !over.contains(&grid.axes()[i].key))
-        .collect();
     let mut out: Vec<Variant> = Vec::new();
     let mut seen: std::collections::HashMap<String, usize> = Default::default();
     for k in 0..grid.len() {
-        let point = grid.point(k);
-        let key: Vec<String> = keep.iter().map(|&i| point[i].to_string()).collect();
-        let key = key.join("\u{1f}");
+        let key: Vec<String> = variant_values(grid, k)
+            .iter()
+            .map(|v| v.to_string())
+            .collect();
         let n = out.len();
-        let g = *seen.entry(key).or_insert(n);
+        let g = *seen.entry(key.join("\u{1f}")).or_insert(n);
         if g == n {
             out.push(Variant {
                 index: n,
@@ -168,6 +178,17 @@ pub fn variant_axes(grid: &Grid) -> Vec<String> {
         .iter()
         .filter(|a| !over.contains(&a.key))
         .map(|a| a.key.clone())
+        .collect()
+}
+
+/// The values of [`variant_axes`] at grid point `k` (those of its variant).
+pub fn variant_values(grid: &Grid, k: usize) -> Vec<&toml::Value> {
+    let over = grid.statistics_over();
+    grid.axes()
+        .iter()
+        .zip(grid.point(k))
+        .filter(|(a, _)| !over.contains(&a.key))
+        .map(|(_, v)| v)
         .collect()
 }
 
@@ -307,14 +328,9 @@ fn rows(grid: &Grid, s: &Search, v: &VariantEnvelope) -> Vec<Vec<Cell>> {
     let num = |x: f64| Cell::value(&RowValue::Number(x));
     let int = |n: usize| Cell::value(&RowValue::Integer(n as i64));
     let missing = || Cell::value(&RowValue::Missing);
-    let over = grid.statistics_over();
-    let first = v.variant.points[0];
-    let axes: Vec<Cell> = grid
-        .axes()
-        .iter()
-        .zip(grid.point(first))
-        .filter(|(a, _)| !over.contains(&a.key))
-        .map(|(_, x)| Cell::axis(x))
+    let axes: Vec<Cell> = variant_values(grid, v.variant.points[0])
+        .into_iter()
+        .map(Cell::axis)
         .collect();
     let samples = v.variant.points.len();
     // The cells of a boundary: value, governing index, failing value, margin.
@@ -333,28 +349,23 @@ fn rows(grid: &Grid, s: &Search, v: &VariantEnvelope) -> Vec<Vec<Cell>> {
         ],
     };
     // One row: variant, axes, then ENVELOPE_COLUMNS.
-    let row = |interval: Option<usize>,
-               bounds: Option<[Cell; 6]>,
-               evaluations: Option<usize>,
-               status: &str,
-               error: Option<&str>| {
-        let mut r = vec![int(v.variant.index)];
-        r.extend(axes.iter().cloned());
-        r.push(interval.map_or_else(missing, int));
-        r.extend(bounds.unwrap_or_else(|| std::array::from_fn(|_| missing())));
-        r.push(evaluations.map_or_else(missing, |n| int(n * samples)));
-        r.push(int(samples));
-        r.push(Cell::text(&s.criterion.to_string()));
-        r.push(s.criterion.confidence(samples).map_or_else(missing, num));
-        r.push(Cell::text(status));
-        r.push(Cell::optional_text(error));
-        r
-    };
+    let row =
+        |interval: Option<usize>, bounds: Option<[Cell; 6]>, status: &str, error: Option<&str>| {
+            let mut r = vec![int(v.variant.index)];
+            r.extend(axes.iter().cloned());
+            r.push(interval.map_or_else(missing, int));
+            r.extend(bounds.unwrap_or_else(|| std::array::from_fn(|_| missing())));
+            r.push(v.runs().map_or_else(missing, int));
+            r.push(int(samples));
+            r.push(Cell::text(&s.criterion.to_string()));
+            r.push(s.criterion.confidence(samples).map_or_else(missing, num));
+            r.push(Cell::text(status));
+            r.push(Cell::optional_text(error));
+            r
+        };
     match &v.envelope {
-        Err(e) => vec![row(None, None, None, "failed", Some(e))],
-        Ok(env) if env.intervals.is_empty() => {
-            vec![row(None, None, Some(env.runs()), "none-passes", None)]
-        }
+        Err(e) => vec![row(None, None, "failed", Some(e))],
+        Ok(env) if env.intervals.is_empty() => vec![row(None, None, "none-passes", None)],
         Ok(env) => env
             .intervals
             .iter()
@@ -363,7 +374,7 @@ fn rows(grid: &Grid, s: &Search, v: &VariantEnvelope) -> Vec<Vec<Cell>> {
                 let [from, from_gov, _, _] = bound(&iv.start);
                 let [to, to_gov, to_fail, to_margin] = bound(&iv.end);
                 let bounds = [from, from_gov, to, to_gov, to_fail, to_margin];
-                row(Some(i), Some(bounds), Some(env.runs()), "ok", None)
+                row(Some(i), Some(bounds), "ok", None)
             })
             .collect(),
     }
