@@ -77,7 +77,10 @@ step "MCAP samples read by Foxglove's reader (@mcap/core, tests/node)"
 (cd "$ROOT/tests/node" && npm ci --no-audit --no-fund --loglevel=error)
 node "$ROOT/tests/node/check_mcap.mjs" "$MONORAIL_MCAP_SAMPLES"
 
-step "pytest (against the installed wheel)"
+# Two worker processes (pytest-xdist) on the 2-core CI machine: the docs'
+# Python blocks are one long test, the other files run beside it. Every test
+# writes only to its own tmp_path, so the split changes no result.
+step "pytest (against the installed wheel, -n auto)"
 cd "$ROOT/tests/python"
-python -m pytest -q
+python -m pytest -q -n auto
 echo "==> all passed   [${SECONDS}s]"
