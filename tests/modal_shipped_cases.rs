@@ -28,18 +28,23 @@ fn orthogonality(bridge: &BridgeModel, basis: &ModalBasis) -> (f64, f64) {
     let n = basis.n_modes();
     let shapes: Vec<Vec<f64>> = (0..n).map(|j| basis.shape(j)).collect();
     let lmax = basis.omega_rad_s.iter().fold(0.0f64, |a, w| a.max(w * w));
-    let (mut em, mut ek) = (0.0f64, 0.0f64);
-    let mut ku = vec![0.0; m.dofs.n_free()];
-    let mut free_j = vec![0.0; m.dofs.n_free()];
-    let mut free_i = vec![0.0; m.dofs.n_free()];
+    // ΦᵀMΦ element by element (FeModel::mass_gram: the sums of mass_inner,
+    // independent of the assembled M the eigensolver used); ΦᵀKΦ on the
+    // free DOFs with the assembled K, one mat-vec per mode.
+    let gram = m.mass_gram(&shapes);
+    let nf = m.dofs.n_free();
+    let mut free = vec![vec![0.0; nf]; n];
+    let mut k_free = vec![vec![0.0; nf]; n];
     for j in 0..n {
-        m.dofs.free_values(&shapes[j], &mut free_j);
-        monorail_vbi_core::internals::fe::sparse::mat_vec(&m.k, &free_j, &mut ku);
+        m.dofs.free_values(&shapes[j], &mut free[j]);
+        monorail_vbi_core::internals::fe::sparse::mat_vec(&m.k, &free[j], &mut k_free[j]);
+    }
+    let (mut em, mut ek) = (0.0f64, 0.0f64);
+    for j in 0..n {
         for i in 0..n {
             let e = if i == j { 1.0 } else { 0.0 };
-            em = em.max((m.mass_inner(&shapes[i], &shapes[j]) - e).abs());
-            m.dofs.free_values(&shapes[i], &mut free_i);
-            let kij: f64 = free_i.iter().zip(&ku).map(|(a, b)| a * b).sum();
+            em = em.max((gram[(i, j)] - e).abs());
+            let kij: f64 = free[i].iter().zip(&k_free[j]).map(|(a, b)| a * b).sum();
             let l = if i == j {
                 basis.omega_rad_s[j].powi(2)
             } else {

@@ -12,7 +12,7 @@ use super::restraint::Restraint;
 use super::section::BeamProperties;
 use super::sparse::{SparseMatrix, from_triplets};
 use faer::sparse::Triplet;
-use nalgebra::{Matrix3, SMatrix, SVector};
+use nalgebra::{DMatrix, Dyn, Matrix3, OMatrix, SMatrix, SVector, U6, U12};
 
 /// DOFs per node.
 pub const DOFS_PER_NODE: usize = 6;
@@ -656,6 +656,40 @@ impl Model {
             s += (qv.transpose() * m * qu)[0];
         }
         s
+    }
+
+    /// Vᵀ M_full V of a set of full-DOF fields: entry (i, j) is
+    /// `mass_inner(&fields[i], &fields[j])` up to rounding — the same element
+    /// sums, all pairs at once (one 12 × n block per element instead of n²
+    /// passes over the elements), for orthonormality checks of many modes.
+    pub fn mass_gram(&self, fields: &[Vec<f64>]) -> DMatrix<f64> {
+        let n = fields.len();
+        let mut gram = DMatrix::<f64>::zeros(n, n);
+        for e in &self.beams {
+            let g = e.transform();
+            let ids = e.dofs();
+            let mut q = OMatrix::<f64, U12, Dyn>::zeros(n);
+            for (j, f) in fields.iter().enumerate() {
+                q.set_column(
+                    j,
+                    &(g * SVector::<f64, 12>::from_iterator(ids.iter().map(|d| f[*d]))),
+                );
+            }
+            gram += q.transpose() * (e.local_mass() * &q);
+        }
+        for p in &self.masses {
+            let m = p.mass_matrix();
+            let ids = 6 * p.at.node;
+            let mut q = OMatrix::<f64, U6, Dyn>::zeros(n);
+            for (j, f) in fields.iter().enumerate() {
+                q.set_column(
+                    j,
+                    &SVector::<f64, 6>::from_iterator((0..6).map(|i| f[ids + i])),
+                );
+            }
+            gram += q.transpose() * (m * &q);
+        }
+        gram
     }
 
     /// Unit rigid translation along global axis `axis` on the full DOFs.

@@ -487,6 +487,21 @@ mod tests {
         // Mass-normalised shapes: φᵀ M φ = 1.
         let phi = basis.shape(vertical.index - 1);
         assert!((bridge.model.mass_inner(&phi, &phi) - 1.0).abs() < 1e-9);
+        // The batched Gram matrix is the same element sums as mass_inner.
+        let fields: Vec<Vec<f64>> = (0..basis.n_modes().min(6))
+            .map(|j| basis.shape(j))
+            .collect();
+        let gram = bridge.model.mass_gram(&fields);
+        for (i, vi) in fields.iter().enumerate() {
+            for (j, vj) in fields.iter().enumerate() {
+                let one = bridge.model.mass_inner(vi, vj);
+                assert!(
+                    (gram[(i, j)] - one).abs() < 1e-12,
+                    "({i}, {j}): {} vs {one}",
+                    gram[(i, j)]
+                );
+            }
+        }
         // A cut-off below the first mode keeps nothing: an error with both
         // frequencies.
         let low = ModalOptions {
