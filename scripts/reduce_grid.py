@@ -1,8 +1,12 @@
 """Writes a reduced copy of a study grid (cases/studies/*.toml) for
 scripts/reproduce.sh: fewer irregularity seeds per point and, with
---points, at most that many values of each other axis (first, middle, last).
+--points, at most that many values of each other axis (first, middle, last),
+the title saying so;
+with --fidelity, a `solver.fidelity` axis ("multibody", "decoupled", "force")
+added: the coupled-against-decoupled map of the study (issue 14 item 4).
 
     python3 scripts/reduce_grid.py GRID.toml OUT.toml [--seeds N] [--points K]
+                                   [--fidelity]
 
 The base case path is made absolute, so OUT.toml can live anywhere. The
 sample axes are `irregularity.seed` ({start, count}: count lowered) and an
@@ -61,7 +65,10 @@ def flatten(table, prefix=""):
     return out
 
 
-def reduce(grid, grid_dir, seeds, points):
+FIDELITIES = ["multibody", "decoupled", "force"]
+
+
+def reduce(grid, grid_dir, seeds, points, fidelity=False):
     grid = dict(grid)
     grid["base_case"] = os.path.abspath(os.path.join(grid_dir, grid["base_case"]))
     axes = flatten(grid["axes"])
@@ -103,6 +110,14 @@ def reduce(grid, grid_dir, seeds, points):
             v = expand_range(v) if isinstance(v, dict) and "step" in v else v
             axes[k] = [v[i] for i in idx]
         done.update(group)
+    cut = [f"{seeds} seed{'s' if seeds != 1 else ''} per point" if seeds is not None else "",
+           f"at most {points} values per axis" if points is not None else ""]
+    if any(cut):
+        grid["title"] = grid.get("title", "") + " [reduced: " + ", ".join(c for c in cut if c) + "]"
+    if fidelity and "solver.fidelity" not in axes:
+        # after the other axes, so that each fidelity's runs of a point sit side by side
+        axes["solver.fidelity"] = FIDELITIES
+        grid["title"] = grid.get("title", "") + " (fidelity map: multibody, decoupled, force)"
     grid["axes"] = axes
     return grid
 
@@ -126,13 +141,15 @@ def main(argv=None):
     ap.add_argument("out")
     ap.add_argument("--seeds", type=int, help="irregularity seeds per point (default: as the grid)")
     ap.add_argument("--points", type=int, help="at most this many values per other axis")
+    ap.add_argument("--fidelity", action="store_true",
+                    help="add a solver.fidelity axis: multibody (the reference), decoupled, force")
     a = ap.parse_args(argv)
     try:
         with open(a.grid, "rb") as f:
             grid = tomllib.load(f)
     except (OSError, tomllib.TOMLDecodeError) as e:
         sys.exit(f"{a.grid}: {e}")
-    write(reduce(grid, os.path.dirname(os.path.abspath(a.grid)), a.seeds, a.points), a.out)
+    write(reduce(grid, os.path.dirname(os.path.abspath(a.grid)), a.seeds, a.points, a.fidelity), a.out)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@ sweeps, with the code limits, Monte Carlo bands and the papers' published
 points, and a one-page HTML index that opens offline.
 
     python -m monorail_vbi.report RESULTS_DIR [RESULTS_DIR ...] [--out DIR]
-        [--papers cases/studies] [--note TEXT]
+        [--papers cases/studies] [--note TEXT] [--update]
 
 For each results directory (what ``monorail-vbi sweep`` writes:
 ``manifest.json``, ``results.csv`` and, for a Monte Carlo grid,
@@ -16,6 +16,18 @@ a case's own limits and L/800 of its span are drawn) is a dashed red line.
 Sweeps of one point each whose names share their first two words
 (``seed001-irregularity-aar6``, ``seed001-irregularity-iso-b``) are drawn
 together, one category per sweep (the rest of the name).
+
+A sweep with a ``solver.fidelity`` axis (a fidelity map: ``scripts/reproduce.sh
+--fidelity``, ``cases/studies/seed001-speed-fidelity.toml``) draws one line per
+fidelity (multibody solid, decoupled dashed, force dotted; one colour per value
+of the other series axis) and gets a table of the error of each cheaper
+fidelity's median against the coupled (``multibody``) one, per point, with the
+largest magnitude over the points.
+
+With ``--update`` the sections of a report already in ``--out`` whose
+studies are not among the results directories are kept, with its notes, so a
+rerun of some studies replaces their sections only. Sections are in the order
+of the study names.
 
 With ``--papers DIR`` the published points of ``DIR/<study>.paper.csv`` are
 overlaid and compared (paper, ours, relative difference), and the trend
@@ -84,8 +96,11 @@ AXIS_SCALE = {
     "vehicle.tyres.running.stiffness_n_per_m": 1e-6,
 }
 # The natural order of text axes (trends "rise" along it).
+FIDELITY_KEY = "solver.fidelity"
 CATEGORY_ORDER = ["none", "lee-kim", "aar6", "iso-a", "iso-b", "empty", "standard", "overload"]
 FLAT_TOLERANCE = 0.15
+# the reference of a fidelity map first, then the cheaper models (line styles of the figure)
+FIDELITY_STYLE = {"multibody": "o-", "decoupled": "s--", "force": "^:", "sprung-mass": "d-."}
 
 
 def _num(s: str) -> float:
@@ -132,6 +147,10 @@ class Study:
         self.x_key = ""
         self.x_label = ""
         self.series_key: Optional[str] = None
+        # a `solver.fidelity` axis (a fidelity map): each series is (group, fidelity), the group
+        # being the value of the other series axis ("" without one)
+        self.fidelity_key: Optional[str] = None
+        self.fidelity_of: Dict[str, Tuple[str, str]] = {}
         # (x, series) -> {column: (median, p05, p95, n)}
         self.points: Dict[Tuple[object, str], Dict[str, Tuple[float, float, float, int]]] = {}
         self.limits: Dict[Tuple[object, str], Dict[str, float]] = {}
@@ -237,12 +256,23 @@ def load_study(path: str, name: Optional[str] = None) -> Study:
     for g in other:
         if g and len({r.get(g[0], "") for r in rows}) > 1:
             varying.append(g[0])
+    # a fidelity axis is never the x axis (unless it is the only one): its values are series
+    fid = FIDELITY_KEY if FIDELITY_KEY in varying and len(varying) > 1 else None
+    if fid:
+        varying.remove(fid)
     st.x_key = varying[0] if varying else ""
-    st.series_key = varying[1] if len(varying) > 1 else None
+    group_key = varying[1] if len(varying) > 1 else None
+    st.fidelity_key = fid
+    st.series_key = group_key if group_key else fid
 
     def key_of(r: Dict[str, str]) -> Tuple[object, str]:
         x = _axis_value(r.get(st.x_key, "")) if st.x_key else ("", "")
-        s = r.get(st.series_key, "") if st.series_key else ""
+        g = r.get(group_key, "") if group_key else ""
+        if not fid:
+            return x[0], g
+        f = r.get(fid, "")
+        s = f"{g}, fidelity = {f}" if group_key else f
+        st.fidelity_of[s] = (g, f)
         return x[0], s
 
     if st.x_key:
@@ -359,6 +389,7 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
     xs = st.xs()
     pos = {x: i for i, x in enumerate(xs)} if st.categorical else {x: x for x in xs}
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    groups = [] if not st.fidelity_key else list(dict.fromkeys(g for g, _ in st.fidelity_of.values()))
     for i, (col, label, unit, scale, _kind) in enumerate(cols):
         ax = axs[i // ncol][i % ncol]
         for j, s in enumerate(st.series()):
@@ -367,10 +398,15 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
             if not pts:
                 continue
             c = colors[j % len(colors)]
+            style = "o-"
+            if st.fidelity_key and s in st.fidelity_of:
+                g, f = st.fidelity_of[s]
+                c = colors[groups.index(g) % len(colors)]
+                style = FIDELITY_STYLE.get(f, "o-")
             px = [p for p, _ in pts]
             name = f"{st.series_key.split('.')[-1]} = {s}" if st.series_key else "ours"
             nmax = max(v[3] for _, v in pts)
-            ax.plot(px, [v[0] * scale for _, v in pts], "o-", color=c, ms=4, lw=1.5,
+            ax.plot(px, [v[0] * scale for _, v in pts], style, color=c, ms=4, lw=1.5,
                     label=f"{name}, median" if nmax > 1 else name)
             if nmax > 1:
                 ax.fill_between(px, [v[1] * scale for _, v in pts], [v[2] * scale for _, v in pts],
@@ -490,26 +526,41 @@ def trends(st: Study, rules: List[Dict[str, str]]) -> List[List[str]]:
 
 
 def fidelity_errors(st: Study, reference: str = "multibody") -> Tuple[List[str], List[List[str]]]:
-    """For a study with a `solver.fidelity` series: the relative error of
-    each other fidelity's median against the reference's, per point (the
-    coupled-against-decoupled map; empty when the study has no such series)."""
-    if st.series_key != "solver.fidelity" or reference not in st.series():
+    """For a study with a `solver.fidelity` axis: the relative error of each
+    other fidelity's median against the reference's, per point and per value
+    of the study's other series axis, and the largest magnitude over the
+    points (the coupled-against-decoupled map; empty when the study has no
+    such axis or no reference runs)."""
+    if not st.fidelity_key:
         return [], []
     xs = st.xs()
-    head = ["index", "fidelity"] + [f"{x:g}" if isinstance(x, float) else str(x) for x in xs]
+    by_group: Dict[str, Dict[str, str]] = {}
+    for s, (g, f) in st.fidelity_of.items():
+        by_group.setdefault(g, {})[f] = s
+    grouped = any(g for g in by_group)
+    head = ["index"] + ([st.series_key.split(".")[-1]] if grouped else []) + ["fidelity"]
+    head += [f"{x:g}" if isinstance(x, float) else str(x) for x in xs] + ["largest |error|"]
+    head[len(head) - len(xs) - 1] += f" ({st.x_label})"
     rows = []
     for col, label, *_ in INDICES:
-        for f in st.series():
-            if f == reference:
+        for g, fids in by_group.items():
+            if reference not in fids:
                 continue
-            cells = []
-            for x in xs:
-                ref = st.points.get((x, reference), {}).get(col, (math.nan,))[0]
-                v = st.points.get((x, f), {}).get(col, (math.nan,))[0]
-                cells.append(f"{(v - ref) / ref:+.0%}" if math.isfinite(v) and math.isfinite(ref) and ref else "–")
-            if any(c != "–" for c in cells):
-                rows.append([label, f] + cells)
-    head[2] = f"{head[2]} ({st.x_label})"
+            for f, s in fids.items():
+                if f == reference:
+                    continue
+                cells, worst = [], -1.0
+                for x in xs:
+                    ref = st.points.get((x, fids[reference]), {}).get(col, (math.nan,))[0]
+                    v = st.points.get((x, s), {}).get(col, (math.nan,))[0]
+                    if math.isfinite(v) and math.isfinite(ref) and ref:
+                        e = (v - ref) / ref
+                        worst = max(worst, abs(e))
+                        cells.append(f"{e:+.0%}")
+                    else:
+                        cells.append("–")
+                if worst >= 0:
+                    rows.append([label] + ([g] if grouped else []) + [f] + cells + [f"{worst:.0%}"])
     return head, rows
 
 
@@ -529,8 +580,39 @@ COMPARE_HEAD = ["index", "point", "paper", "ours, median [5–95 %]", "ours − 
 TREND_HEAD = ["index", "series", "paper", "ours (first → last point)", "agrees", "source"]
 
 
-def build(dirs: List[str], out: str, papers: Optional[str] = None, note: str = "") -> str:
-    """Draws every study of `dirs` into `out`; returns the path of index.html."""
+SECTION_START = '<h2 id="'
+MD_START = "#### "
+
+
+def _old_sections(out: str) -> Tuple[List[str], Dict[str, str], Dict[str, str]]:
+    """The notes and the per-study sections (HTML, Markdown) of a report
+    already in `out` (what `build` wrote there), for `update`."""
+    index, cmp_md = os.path.join(out, "index.html"), os.path.join(out, "comparison.md")
+    if not os.path.isfile(index):
+        return [], {}, {}
+    try:
+        with open(index, encoding="utf-8") as f:
+            page = f.read()
+        md_text = open(cmp_md, encoding="utf-8").read() if os.path.isfile(cmp_md) else ""
+    except OSError as e:
+        raise ReportError(f"{out}: cannot read the report to update: {e}") from e
+    notes = [html.unescape(m) for m in re.findall(r"<p class=note>(.*?)</p>", page, re.S)]
+    body = page.split("</body>")[0]
+    sections = {}
+    for part in body.split(SECTION_START)[1:]:
+        name = html.unescape(part.split('"', 1)[0])
+        sections[name] = SECTION_START + part.rstrip("\n")
+    md = {}
+    for part in ("\n" + md_text).split("\n" + MD_START)[1:]:
+        name = part.split("\n", 1)[0].strip()
+        md[name] = MD_START + part.rstrip("\n") + "\n"
+    return notes, sections, md
+
+
+def build(dirs: List[str], out: str, papers: Optional[str] = None, note: str = "", update: bool = False) -> str:
+    """Draws every study of `dirs` into `out`; returns the path of index.html.
+    With `update`, the sections of the studies of a report already in `out`
+    that are not among `dirs` are kept (a partial rerun), and its notes too."""
     if not dirs:
         raise ReportError("no results directory given")
     loaded = [(os.path.basename(os.path.normpath(d)), load_study(d)) for d in dirs]
@@ -544,17 +626,24 @@ def build(dirs: List[str], out: str, papers: Optional[str] = None, note: str = "
             studies.append(st)
     for group, parts in single.items():
         studies.append(merge_categories(group, parts) if len(parts) > 1 else parts[0][1])
+    old_notes, old_html, old_md = _old_sections(out) if update else ([], {}, {})
     rules_all = _read_csv(os.path.join(papers, "trends.csv")) if papers and os.path.isfile(os.path.join(papers, "trends.csv")) else []
     # every input read before anything is written
     paper_pts = {st.name: _paper_points(papers, st.name) for st in studies}
     os.makedirs(out, exist_ok=True)
-    body, md = [], []
+    body: Dict[str, str] = dict(old_html)
+    md_parts: Dict[str, str] = dict(old_md)
     for st in studies:
+        md: List[str] = []
         pts = paper_pts[st.name]
         files = draw(st, pts, out)
         cmp_rows = compare(st, pts)
         tr_rows = trends(st, [r for r in rules_all if r["grid"] == st.name])
         desc = _grid_header(papers, st.name) if not st.name.startswith("seed001-irregularity") or st.x_key else ""
+        if not desc and st.fidelity_key and st.name.endswith("-fidelity"):
+            base = _grid_header(papers, st.name[: -len("-fidelity")])
+            desc = (f"The study {st.name[: -len('-fidelity')]} at solver.fidelity = multibody (the coupled "
+                    f"reference), decoupled and force (scripts/reproduce.sh --fidelity). {base}") if base else ""
         if not desc and papers:
             desc = " ".join(_grid_header(papers, os.path.basename(os.path.normpath(d))).split(". ")[0] + "." for d in st.dirs[:1])
         sec = [f'<h2 id="{html.escape(st.name)}">{html.escape(st.name)}</h2>',
@@ -575,8 +664,13 @@ def build(dirs: List[str], out: str, papers: Optional[str] = None, note: str = "
             sec.append("<h3>Error of the cheaper fidelities against the coupled (multibody) run, median over the seeds</h3>"
                        + _html_table(fh, fr))
             md.append(_md_table(fh, fr) + "\n")
-        body.append("\n".join(sec))
-    toc = " · ".join(f'<a href="#{html.escape(s.name)}">{html.escape(s.name)}</a>' for s in studies)
+        body[st.name] = "\n".join(sec)
+        md_parts[st.name] = "\n".join(md)
+    names = sorted(body)
+    notes = list(old_notes)
+    if note and note not in notes:
+        notes.append(note)
+    toc = " · ".join(f'<a href="#{html.escape(n)}">{html.escape(n)}</a>' for n in names)
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>monorail-vbi seed-study report</title>
 <style>body{{font-family:sans-serif;max-width:1150px;margin:1em auto;padding:0 1em;color:#222}}
@@ -592,16 +686,16 @@ values (black: ★ a value at that point, ▼ a maximum over the study the paper
 the paper puts it). Every number of the papers is from the extracted texts in
 <code>/work/shared/seeds/</code> (files <code>cases/studies/*.paper.csv</code>, with the table or
 figure). Click a figure for its SVG.</p>
-{f'<p class=note>{html.escape(note)}</p>' if note else ''}
+{''.join(f'<p class=note>{html.escape(n)}</p>' for n in notes)}
 <p>{toc}</p>
-{''.join(body)}
+{''.join(body[n] for n in names)}
 </body></html>
 """
     index = os.path.join(out, "index.html")
     with open(index, "w", encoding="utf-8") as f:
         f.write(page)
     with open(os.path.join(out, "comparison.md"), "w", encoding="utf-8") as f:
-        f.write((f"{note}\n\n" if note else "") + "\n".join(md))
+        f.write("".join(f"{n}\n\n" for n in notes) + "\n".join(md_parts[n] for n in names))
     return index
 
 
@@ -611,9 +705,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--out", default="report", help="output directory (default: ./report)")
     ap.add_argument("--papers", help="directory of <study>.paper.csv, trends.csv and the grids (cases/studies)")
     ap.add_argument("--note", default="", help="a note shown at the top of the page (e.g. a reduced run)")
+    ap.add_argument("--update", action="store_true",
+                    help="keep the sections (and notes) of the report already in --out whose studies are not given")
     a = ap.parse_args(argv)
     try:
-        index = build(a.results, a.out, a.papers, a.note)
+        index = build(a.results, a.out, a.papers, a.note, a.update)
     except ReportError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -9,6 +9,7 @@ a malformed published-points file) is a clear error with exit status 2."""
 import html.parser
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -61,10 +62,16 @@ def run_module(*args):
                           capture_output=True, text=True)
 
 
-def test_the_page_names_only_images_that_exist_and_are_not_empty(sweep_dir, papers, tmp_path):
-    out = tmp_path / "report"
+@pytest.fixture(scope="module")
+def first_report(sweep_dir, papers, tmp_path_factory):
+    out = tmp_path_factory.mktemp("first") / "report"
     p = run_module(sweep_dir, "--out", out, "--papers", papers, "--note", "a reduced test run")
     assert p.returncode == 0, p.stderr
+    return out
+
+
+def test_the_page_names_only_images_that_exist_and_are_not_empty(first_report):
+    out = first_report
     page = (out / "index.html").read_text()
     refs = Refs()
     refs.feed(page)
@@ -120,3 +127,43 @@ def test_no_ok_rows_and_a_bad_paper_file_are_exit_2(sweep_dir, tmp_path):
     (bad / "short-speeds.paper.csv").write_text("x,series,column,value,kind,source\n80,,sperling_vertical_max,n/a,point,T\n")
     p = run_module(sweep_dir, "--out", tmp_path / "r", "--papers", bad)
     assert p.returncode == 2 and "short-speeds.paper.csv" in p.stderr and "'n/a'" in p.stderr
+
+
+def test_a_fidelity_map_and_an_update_keep_the_other_studies(cli, first_report, tmp_path):
+    # a fidelity axis beside a second series axis (the AAR class here): one line per (class,
+    # fidelity), the error table per class against its multibody run; 12 cases of milliseconds
+    grid = tmp_path / "short-speeds-fidelity.toml"
+    grid.write_text(f'base_case = "{SHORT_GRID.parent / "short.toml"}"\ntitle = "fidelity map"\n'
+                    '[axes]\ntrain.speed_kmh = [40, 80]\nirregularity.class = [5, 6]\n'
+                    'solver.fidelity = ["multibody", "decoupled", "force"]\n')
+    fid = tmp_path / "short-speeds-fidelity"
+    p = subprocess.run([str(cli), "sweep", str(grid), "--out", str(fid), "--quiet", "--jobs", "2"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    st = report.load_study(str(fid))
+    assert st.x_key == "train.speed_kmh" and st.fidelity_key == "solver.fidelity"
+    assert st.series_key == "irregularity.class" and len(st.series()) == 6
+    head, rows = report.fidelity_errors(st)
+    assert head[:3] == ["index", "class", "fidelity"] and head[-1] == "largest |error|"
+    defl = [r for r in rows if r[0] == "vertical deflection"]
+    assert {(r[1], r[2]) for r in defl} == {(s, f) for s in ("5", "6") for f in ("decoupled", "force")}
+    # each cell is the relative error against the multibody run of the same point and class
+    ref = st.points[(40.0, "5, fidelity = multibody")]["deflection_vertical_max_m"][0]
+    v = st.points[(40.0, "5, fidelity = force")]["deflection_vertical_max_m"][0]
+    row = next(r for r in defl if r[1:3] == ["5", "force"])
+    assert row[3] == f"{(v - ref) / ref:+.0%}"
+    # the report of the speed study, then the fidelity map alone with --update: both sections,
+    # both notes (each figure costs seconds: the speed study's is the other test's)
+    out = tmp_path / "report"
+    shutil.copytree(first_report, out)
+    p = run_module(fid, "--out", out, "--update", "--note", "second")
+    assert p.returncode == 0, p.stderr
+    page = (out / "index.html").read_text()
+    refs = Refs()
+    refs.feed(page)
+    assert refs.src == ["short-speeds.png", "short-speeds-fidelity.png"]
+    assert "a reduced test run" in page and "second" in page and "largest |error|" in page
+    assert "Test Table 1" in page  # the kept section's comparison
+    md = (out / "comparison.md").read_text()
+    assert md.count("#### short-speeds\n") == 1 and md.count("#### short-speeds-fidelity\n") == 1
+    assert md.startswith("a reduced test run\n\nsecond\n\n")
