@@ -11,7 +11,9 @@
 //! * car-body acceleration and Sperling rise with the irregularity class
 //!   (seed 001 §3.4 Fig 12) and the amplitude factor (seed 002 §3.2 Fig 1);
 //! * the lateral bridge response falls as the pier stiffens, i.e. rises with
-//!   the pier height (seed 001 §3.3 Fig 11, Table 8).
+//!   the pier height (seed 001 §3.3 Fig 11, Table 8);
+//! * on seed 000's 18-DOF car and 24 m beam, deck acceleration rises with
+//!   speed and vertical deflection with the load (seed 000 §4.2–4.3).
 //!
 //! A regression that flips one of these fails here. The full studies, with
 //! 20 seeds and every point, are `scripts/reproduce.sh` and the report
@@ -45,6 +47,16 @@ const SEEDS: i64 = 2;
 /// value as TOML text) and whose `irregularity.seed` is at most [`SEEDS`],
 /// each point run with `overrides` on top of its case.
 fn means(grid: &str, at: &[(&str, &str)], overrides: &[(&str, &str)]) -> HashMap<String, f64> {
+    means_over(grid, at, overrides, SEEDS)
+}
+
+/// [`means`] over the first `seeds` irregularity seeds.
+fn means_over(
+    grid: &str,
+    at: &[(&str, &str)],
+    overrides: &[(&str, &str)],
+    seeds: i64,
+) -> HashMap<String, f64> {
     let g = Grid::from_file(case_path(&format!("studies/{grid}.toml")))
         .unwrap_or_else(|e| panic!("{grid}: {e}"));
     let keys: Vec<&str> = g.axes().iter().map(|a| a.key.as_str()).collect();
@@ -66,7 +78,7 @@ fn means(grid: &str, at: &[(&str, &str)], overrides: &[(&str, &str)]) -> HashMap
         if want.iter().any(|(i, v)| p[*i] != v) {
             continue;
         }
-        if seed_axis.is_some_and(|s| p[s].as_integer().unwrap() > SEEDS) {
+        if seed_axis.is_some_and(|s| p[s].as_integer().unwrap() > seeds) {
             continue;
         }
         let case = g
@@ -87,7 +99,7 @@ fn means(grid: &str, at: &[(&str, &str)], overrides: &[(&str, &str)]) -> HashMap
         runs += 1;
     }
     let expected = if seed_axis.is_some() {
-        SEEDS as usize
+        seeds as usize
     } else {
         1
     };
@@ -166,6 +178,32 @@ fn vertical_deflection_rises_with_passenger_load() {
     let hi = means("seed003-load", &at("\"overload\""), REDUCED);
     rises(
         "seed 003, empty -> overload",
+        &lo,
+        &hi,
+        "deflection_vertical_max_m",
+        1.1,
+    );
+}
+
+/// Seed 000's own studies, on its 18-DOF car on the straight 24 m Chongqing
+/// beam (one seed each: the rises asserted are well above the spread of the
+/// seeds in the study runs, docs/validation.md "seed000-speed,
+/// seed000-load"): deck accelerations rise with speed (seed 000 §4.2 Fig
+/// 10, 20 -> 80 km/h) and the vertical deflection with the load (§4.3 Fig
+/// 12, empty -> full at 60 km/h).
+#[test]
+fn seed000_deck_acceleration_rises_with_speed_and_deflection_with_load() {
+    let speed = |v| [("train.speed_kmh", v)];
+    let lo = means_over("seed000-speed", &speed("20"), REDUCED, 1);
+    let hi = means_over("seed000-speed", &speed("80"), REDUCED, 1);
+    for c in ["deck_acc_vertical_max_mps2", "deck_acc_lateral_max_mps2"] {
+        rises("seed 000, 20 -> 80 km/h", &lo, &hi, c, 1.5);
+    }
+    let load = |l| [("train.passenger_load", l)];
+    let lo = means_over("seed000-load", &load("\"empty\""), REDUCED, 1);
+    let hi = means_over("seed000-load", &load("\"overload\""), REDUCED, 1);
+    rises(
+        "seed 000, empty -> full",
         &lo,
         &hi,
         "deflection_vertical_max_m",
