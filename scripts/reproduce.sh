@@ -4,7 +4,7 @@
 # python -m monorail_vbi.report, docs/sweeps.md "Figures and the report").
 #
 # usage: scripts/reproduce.sh [--quick] [--seeds N] [--points K] [--jobs J]
-#                             [--fidelity] [--fidelity-seeds N]
+#                             [--fidelity | --fidelity-only] [--fidelity-seeds N]
 #                             [--fidelity-points K] [--runs DIR]
 #                             [--report DIR] [--update] [GRID_NAME ...]
 #   --quick     smoke run: 2 seeds per point and at most 3 values per other
@@ -18,6 +18,7 @@
 #               RUNS/<grid>-fidelity (the grids on a rigid track and those
 #               with a fidelity axis of their own are left out). Off by
 #               default: it triples a grid's cost, so it runs reduced:
+#   --fidelity-only  the fidelity maps only (the grids themselves not run)
 #   --fidelity-seeds N   seeds per point of the fidelity maps (default 1)
 #   --fidelity-points K  values per other axis of the maps (default 3)
 #   --runs DIR  where the sweeps go (default target/studies; kept, and a
@@ -39,7 +40,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT="$(pwd)"
 SEEDS="" POINTS="" JOBS=1 RUNS="$ROOT/target/studies" REPORT="$ROOT/docs/report" ONLY=()
-FIDELITY="" FSEEDS=1 FPOINTS=3 UPDATE=()
+FIDELITY="" MAIN=yes FSEEDS=1 FPOINTS=3 UPDATE=()
 while [ $# -gt 0 ]; do
     case "$1" in
         --quick) SEEDS=2 POINTS=3 ;;
@@ -47,12 +48,13 @@ while [ $# -gt 0 ]; do
         --points) POINTS="$2"; shift ;;
         --jobs) JOBS="$2"; shift ;;
         --fidelity) FIDELITY=yes ;;
+        --fidelity-only) FIDELITY=yes MAIN="" ;;
         --fidelity-seeds) FSEEDS="$2"; shift ;;
         --fidelity-points) FPOINTS="$2"; shift ;;
         --update) UPDATE=(--update) ;;
         --runs) RUNS="$2"; shift ;;
         --report) REPORT="$2"; shift ;;
-        -h|--help) sed -n '2,37p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,38p' "$0"; exit 0 ;;
         -*) echo "reproduce.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
         *) ONLY+=("$1") ;;
     esac
@@ -92,7 +94,7 @@ for g in "${grids[@]}"; do
         grid="$RUNS/grids/$name.toml"
         "$PYTHON" scripts/reduce_grid.py "$g" "$grid" ${SEEDS:+--seeds "$SEEDS"} ${POINTS:+--points "$POINTS"}
     fi
-    sweep "$grid" "$name"
+    [ -n "$MAIN" ] && sweep "$grid" "$name"
     # a fidelity map needs a bridge (on a rigid track every fidelity is the car alone) and is not
     # made of a grid that has a fidelity axis already
     if [ -n "$FIDELITY" ] && ! grep -q '^solver.fidelity' "$g" \

@@ -53,6 +53,7 @@ import math
 import os
 import re
 import sys
+import textwrap
 from typing import Dict, List, Optional, Sequence, Tuple
 
 __all__ = ["build", "load_study", "main", "ReportError", "Study", "INDICES"]
@@ -401,7 +402,8 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
             style = "o-"
             if st.fidelity_key and s in st.fidelity_of:
                 g, f = st.fidelity_of[s]
-                c = colors[groups.index(g) % len(colors)]
+                # one colour per group; without a second series axis one per fidelity
+                c = colors[(groups.index(g) if len(groups) > 1 else j) % len(colors)]
                 style = FIDELITY_STYLE.get(f, "o-")
             px = [p for p, _ in pts]
             name = f"{st.series_key.split('.')[-1]} = {s}" if st.series_key else "ours"
@@ -446,7 +448,8 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
     for k in range(n, nrow * ncol):
         axs[k // ncol][k % ncol].axis("off")
     sub = f" — median and 5–95 % of {st.samples} irregularity samples per point" if st.samples > 1 else ""
-    fig.suptitle(f"{st.name}: {st.title}\n{sub.strip(' —')}", fontsize=10)
+    # long titles (a reduced fidelity map's) wrapped to the figure's width
+    fig.suptitle(textwrap.fill(f"{st.name}: {st.title}", 140) + f"\n{sub.strip(' —')}", fontsize=10)
     fig.tight_layout()
     names = []
     for ext in ("png", "svg"):
