@@ -14,7 +14,8 @@
 #   --runs DIR  where the sweeps go (default target/studies; kept, and a
 #               rerun resumes the cases already done with the same input)
 #   --report DIR  the report's directory (default docs/report)
-#   GRID_NAME   only these grids (file names without .toml, e.g. seed001-speed)
+#   GRID_NAME   only these grids (file names without .toml, e.g. seed001-speed);
+#               the report still draws every study already in RUNS
 # A reduced run (--quick, --seeds, --points) writes reduced copies of the grids
 # (scripts/reduce_grid.py) and says so at the top of the report page.
 # MONORAIL_VBI_BIN selects the binary (default: target/release/monorail-vbi,
@@ -32,7 +33,7 @@ while [ $# -gt 0 ]; do
         --jobs) JOBS="$2"; shift ;;
         --runs) RUNS="$2"; shift ;;
         --report) REPORT="$2"; shift ;;
-        -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
         -*) echo "reproduce.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
         *) ONLY+=("$1") ;;
     esac
@@ -74,6 +75,17 @@ for g in "${grids[@]}"; do
     dirs+=("$out")
 done
 echo "sweeps: $(( $(date +%s) - start )) s"
+# With GRID_NAMEs the report is still drawn from every study of the shipped
+# grids already in RUNS (the ones not rerun keep their last results), not
+# from the rerun ones alone, which would drop the others from the page.
+if [ ${#ONLY[@]} -gt 0 ]; then
+    dirs=()
+    for g in cases/studies/*.toml cases/studies/smooth/*.toml; do
+        out="$RUNS/$(basename "$g" .toml)"
+        [ -f "$out/manifest.json" ] && dirs+=("$out")
+    done
+    echo "report from the ${#dirs[@]} studies in $RUNS"
+fi
 note=()
 if [ -n "$reduced" ]; then
     note=(--note "Reduced run: ${SEEDS:-all} irregularity seeds per point${POINTS:+, at most $POINTS values per other axis} (scripts/reproduce.sh ${SEEDS:+--seeds $SEEDS }${POINTS:+--points $POINTS}); the grids ask for 20 seeds and every point.")

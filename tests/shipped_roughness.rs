@@ -1,7 +1,8 @@
 //! The shipped cases on a perfectly smooth track against the same cases
 //! under their roughness: no tyre goes tensile with the default contact
-//! patch, the car bodies' lateral response on a smooth track is small next
-//! to the rough one, and on the Wuhu case the roughness raises the impact
+//! patch, the car bodies' response on a smooth track is small next to the
+//! rough one (laterally, on Chongqing's running-surface roughness, below
+//! the threshold of perception), and on the Wuhu case the roughness raises the impact
 //! coefficient and the deck accelerations as seed 003 Fig. 7 and §3.4 say
 //! (docs/validation.md, "Smooth against rough track", which has the Monte
 //! Carlo over five seeds this test samples with two cars and three seeds,
@@ -52,14 +53,47 @@ fn deck(s: &Summary) -> Deck {
     (av, al, mu)
 }
 
-/// One shipped case, two cars, smooth and under its own roughness (seed 1);
-/// `vertical` bounds the smooth/rough ratio of the car-body vertical
-/// accelerations.
-fn smooth_against_rough(rel: &str, vertical: f64) {
-    let cars = ("train.cars", "2");
-    let prepared = Prepared::new(&case(rel, &[SMOOTH, cars])).unwrap();
-    let smooth = run(rel, &[SMOOTH, cars]);
-    let rough = run(rel, &[cars]);
+/// Two cars: the smooth-track run of `rel`.
+fn smooth(rel: &str) -> RunOutput {
+    run(rel, &[SMOOTH, ("train.cars", "2")])
+}
+
+/// Two cars: `rel` under its own roughness (seed 1) with `sets`.
+fn rough(rel: &str, sets: &[(&str, &str)]) -> RunOutput {
+    let mut all = vec![("train.cars", "2")];
+    all.extend_from_slice(sets);
+    run(rel, &all)
+}
+
+/// AAR 6 on all six surfaces of the Chongqing case (running, guide and
+/// stabilizing faces): its default before issue 11 item 7 applied seed
+/// 001's running-surfaces-only reading, and still the mapping when
+/// `irregularity.paths` is absent.
+const SIX_FACES: (&str, &str) = (
+    "irregularity.paths",
+    "[\"running_left\", \"running_right\", \"guide_left\", \"guide_right\", \"stabilizing_left\", \"stabilizing_right\"]",
+);
+
+/// Chongqing, two cars, 60 km/h, seed 1, AAR 6 on all six surfaces: one
+/// run shared by the two tests that need it (the same inputs).
+fn chongqing_six_faces() -> &'static RunOutput {
+    static RUN: std::sync::OnceLock<RunOutput> = std::sync::OnceLock::new();
+    RUN.get_or_init(|| rough("chongqing-pc-22m.toml", &[SIX_FACES]))
+}
+
+/// Lateral and vertical car-body peaks (over each car's time on the judged
+/// spans), max over the cars, m/s².
+fn body(s: &Summary) -> (f64, f64) {
+    (
+        car_max(s, |c| c.body_acc_lateral_max_abs_mps2),
+        car_max(s, |c| c.body_acc_vertical_max_abs_mps2),
+    )
+}
+
+/// The smooth-track run of `rel` keeps every tyre pressed: none loses half
+/// of its static force, none lifts off.
+fn keeps_every_tyre_pressed(rel: &str, smooth: &RunOutput) {
+    let prepared = Prepared::new(&case(rel, &[SMOOTH, ("train.cars", "2")])).unwrap();
     // Reference: each tyre's static force (the car on a rigid track); on a
     // smooth track no tyre may lose half of it, none may pull.
     let statics = prepared.train.cars[0].model.static_equilibrium().unwrap();
@@ -84,32 +118,64 @@ fn smooth_against_rough(rel: &str, vertical: f64) {
     for c in &smooth.summary.cars {
         assert_eq!(c.lift_off, Some(false), "{rel}, smooth: {}", c.car);
     }
-    // Car bodies (over each car's time on the judged spans): laterally the
-    // smooth response is a tenth of the rough one or less; vertically the
-    // spans' deflection under the train, the kinks of the beam-end rotations
-    // and the bearing steps at the joints keep some (docs/validation.md,
-    // "Smooth against rough track"), and roughness raises it by 1/`vertical`
-    // or more.
-    let (s, r) = (&smooth.summary, &rough.summary);
-    let lat = |x: &Summary| car_max(x, |c| c.body_acc_lateral_max_abs_mps2);
-    let ver = |x: &Summary| car_max(x, |c| c.body_acc_vertical_max_abs_mps2);
+}
+
+/// Car bodies, smooth against rough: laterally the smooth response is a
+/// tenth of the rough one or less (where the roughness reaches the side
+/// faces); vertically the spans' deflection under the train, the kinks of
+/// the beam-end rotations and the bearing steps at the joints keep some
+/// (docs/validation.md, "Smooth against rough track"), and roughness raises
+/// it by 1/`vertical` or more.
+fn smooth_body_small_next_to_rough(rel: &str, s: &Summary, r: &Summary, vertical: f64) {
+    let ((ls, vs), (lr, vr)) = (body(s), body(r));
+    assert!(ls < 0.1 * lr, "{rel}: lateral {ls} smooth vs {lr} rough");
     assert!(
-        lat(s) < 0.1 * lat(r),
-        "{rel}: lateral {} smooth vs {} rough",
-        lat(s),
-        lat(r)
-    );
-    assert!(
-        ver(s) < vertical * ver(r),
-        "{rel}: vertical {} smooth vs {} rough",
-        ver(s),
-        ver(r)
+        vs < vertical * vr,
+        "{rel}: vertical {vs} smooth vs {vr} rough"
     );
 }
 
+/// One shipped case, two cars, smooth and under its own roughness (seed 1);
+/// `vertical` bounds the smooth/rough ratio of the car-body vertical
+/// accelerations.
+fn smooth_against_rough(rel: &str, vertical: f64) {
+    let s = smooth(rel);
+    keeps_every_tyre_pressed(rel, &s);
+    smooth_body_small_next_to_rough(rel, &s.summary, &rough(rel, &[]).summary, vertical);
+}
+
+/// ISO 2631-1:1997 Annex C.3: half of alert, fit persons just perceive a
+/// weighted vibration of 0.015 m/s² peak (interquartile 0.01–0.02 m/s²).
+const PERCEPTION_PEAK_MPS2: f64 = 0.015;
+
 #[test]
 fn chongqing_on_a_smooth_track_keeps_every_tyre_pressed() {
-    smooth_against_rough("chongqing-pc-22m.toml", 0.7);
+    let rel = "chongqing-pc-22m.toml";
+    let s = smooth(rel);
+    keeps_every_tyre_pressed(rel, &s);
+    // Today's check, unchanged, on the model it was written for: AAR 6 on
+    // all six surfaces, whose guide and stabilizing faces excite the car
+    // laterally (the smooth lateral a tenth of the rough one or less).
+    smooth_body_small_next_to_rough(rel, &s.summary, &chongqing_six_faces().summary, 0.7);
+    // The shipped reading (seed 001: AAR on the running surfaces only, side
+    // faces smooth; docs/validation.md "Where the AAR profile acts on
+    // Chongqing"). Vertically the same excitation as above: smooth below
+    // 0.7 of rough. Laterally the rough track then reaches the body only
+    // through the cross-level (the car's roll about the running surface)
+    // and the deck's sway, so its lateral level is itself small (0.04–0.06
+    // m/s², 4 cars) and a ratio against it bounds nothing physical; the
+    // smooth lateral is bounded absolutely, below what a passenger can
+    // perceive (the judged value is the unweighted peak, at least the
+    // W_d-weighted one in the 0.5–2 Hz band where the body sways), and
+    // roughness must still add to it.
+    let shipped = rough(rel, &[]);
+    let ((ls, vs), (lr, vr)) = (body(&s.summary), body(&shipped.summary));
+    assert!(vs < 0.7 * vr, "{rel}: vertical {vs} smooth vs {vr} rough");
+    assert!(
+        ls < PERCEPTION_PEAK_MPS2,
+        "{rel}: smooth lateral {ls} m/s² perceptible"
+    );
+    assert!(ls < lr, "{rel}: lateral {ls} smooth vs {lr} rough");
 }
 
 #[test]
@@ -293,7 +359,8 @@ fn lee_kim_roughness_raises_the_wuhu_vertical_deck_acceleration_at_40_and_60_kmh
 #[test]
 fn chongqing_guide_tyres_pull_only_where_aar_6_excites_the_side_faces() {
     // Issue 11 item 7 (docs/validation.md, "Response levels against seed
-    // 001"): the shipped AAR 6 mapping puts the alignment on the guide and
+    // 001"): AAR 6 on all six surfaces (the shipped mapping before seed
+    // 001's reading was applied) puts the alignment on the guide and
     // stabilizing faces, and at 60 km/h the guide tyres (5 kN preload,
     // 185.5 kN·s/m) go tensile. Seed 001's reading R* (AAR on the running
     // surfaces only, with its cross-level; air springs 150 kN/m
@@ -301,14 +368,14 @@ fn chongqing_guide_tyres_pull_only_where_aar_6_excites_the_side_faces() {
     // the car body's vertical response above the lateral one, as seed 001
     // reports (acceleration and Sperling index).
     let rel = "chongqing-pc-22m.toml";
-    let shipped = run(rel, &[("train.cars", "2")]);
+    let shipped = chongqing_six_faces();
     assert!(
         shipped
             .summary
             .cars
             .iter()
             .any(|c| c.lift_off == Some(true)),
-        "the shipped mapping pulls guide tyres at 60 km/h"
+        "the six-surface mapping pulls guide tyres at 60 km/h"
     );
     for speed in ["60.0", "80.0"] {
         let out = run(

@@ -44,7 +44,12 @@ fn shipped_cases_warn_only_as_documented() {
     // (case, shortened, expected warnings as (start, end))
     type Expected<'a> = &'a [(&'a str, &'a str)];
     let cases: [(&str, bool, Expected); 5] = [
-        ("chongqing-pc-22m.toml", true, &[TENSILE]),
+        // Chongqing's AAR 6 acts on the running surfaces only (seed 001's
+        // reading): no guide tyre answers a side-face alignment, every tyre
+        // keeps ≥ +3.9 kN (docs/validation.md, "Where the AAR profile acts
+        // on Chongqing"), so it warns of nothing; with the profile on all
+        // six faces it warned TENSILE (tests/shipped_roughness.rs).
+        ("chongqing-pc-22m.toml", true, &[]),
         ("wuhu-composite-28.71m.toml", true, &[TENSILE]),
         ("seed004-car-alone.toml", false, &[]),
         ("benchmarks/moving-force-ss-beam.toml", false, &[]),
@@ -71,7 +76,13 @@ fn shipped_cases_warn_only_as_documented() {
 #[test]
 fn a_sweep_keeps_each_cases_warnings_in_its_manifest() {
     let d = tempfile::tempdir().unwrap();
-    std::fs::write(d.path().join("short.toml"), common::short_chongqing_toml()).unwrap();
+    // A case that warns: the short Chongqing case with its profile on all
+    // six faces (tensile guide tyres).
+    std::fs::write(
+        d.path().join("short.toml"),
+        common::on_all_six_faces(&common::short_chongqing_toml()),
+    )
+    .unwrap();
     std::fs::write(
         d.path().join("grid.toml"),
         "base_case = \"short.toml\"\n[axes]\ntrain.speed_kmh = [60.0]\n",

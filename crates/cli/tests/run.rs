@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::short_chongqing_toml;
+use common::{on_all_six_faces, short_chongqing_toml};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -253,11 +253,13 @@ fn divergence_exits_1_with_the_reason_and_writes_nothing() {
 
 #[test]
 fn unilateral_tyres_lift_off_instead_of_pulling() {
-    // With AAR class 6 the guide tyres' linear forces go tensile; with
-    // solver.tyre_contact = "unilateral" they lift off: no force below 0,
-    // the same tyres reported.
+    // With AAR class 6 on all six surfaces (the guide and stabilizing faces
+    // too, not the shipped running-surfaces-only reading) the guide tyres'
+    // linear forces go tensile; with solver.tyre_contact = "unilateral"
+    // they lift off: no force below 0, the same tyres reported.
     let d = tempfile::tempdir().unwrap();
-    let case = short_case(d.path());
+    let case = d.path().join("six-faces.toml");
+    std::fs::write(&case, on_all_six_faces(&short_chongqing_toml())).unwrap();
     let case = case.to_str().unwrap();
     let summary = |mode: &str| -> serde_json::Value {
         let o = run(

@@ -26,6 +26,16 @@ pub fn short_chongqing_toml() -> String {
     out
 }
 
+/// A Chongqing case text with its AAR profile on all six surfaces (running,
+/// guide and stabilizing faces) instead of the shipped running surfaces
+/// only: the guide tyres then go tensile (docs/validation.md, "Where the AAR
+/// profile acts on Chongqing").
+pub fn on_all_six_faces(toml: &str) -> String {
+    let line = "paths = [\"running_left\", \"running_right\"]\n";
+    assert!(toml.contains(line), "the Chongqing case names its paths");
+    toml.replace(line, "")
+}
+
 /// Where `scripts/test.sh` collects MCAP files for the Python and Node
 /// readers: `$MONORAIL_MCAP_SAMPLES`, else `<target>/mcap-samples`.
 pub fn samples_dir() -> PathBuf {

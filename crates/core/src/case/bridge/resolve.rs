@@ -361,6 +361,37 @@ spans = [2]
     }
 
     #[test]
+    fn a_cross_beam_axis_must_meet_the_track_beams_inner_faces() {
+        // The 1.5 m box: faces from 0.75 m below the axis (soffit) to 0.75 m
+        // above (running surface, its top); the bounds themselves are
+        // allowed, a millimetre beyond is an error naming key and value.
+        let with = |z: &str| {
+            viaduct("").replace("spans = [0]\n", &format!("spans = [0]\nz_offset_m = {z}\n"))
+        };
+        for z in ["-0.75", "0.75", "-0.675"] {
+            let b = input(&with(z));
+            assert_eq!(b.cross_beams[0].z_offset_m, z.parse::<f64>().unwrap());
+        }
+        for z in ["-0.751", "0.751", "-10.0", "1e6"] {
+            let e = Case::from_toml_str(&with(z), "t.toml", ".").unwrap_err();
+            let s = e.to_string();
+            assert!(
+                s.contains("t.toml")
+                    && s.contains("bridge.cross_beams[0].z_offset_m")
+                    && s.contains(&z.parse::<f64>().unwrap().to_string())
+                    && s.contains("from -0.75 (the soffit) to 0.75"),
+                "{z}: {s}"
+            );
+        }
+        // An explicit running-surface height moves the top bound.
+        let b = input(&with("1.0").replace(
+            "track_beams = 2",
+            "track_beams = 2\nrunning_surface_height_m = 1.0",
+        ));
+        assert_eq!(b.cross_beams[0].z_offset_m, 1.0);
+    }
+
+    #[test]
     fn bad_curves_are_errors_naming_the_key() {
         for (extra, key, needle) in [
             ("radius_m = 0.0", "bridge.curve.radius_m", "at least 10"),

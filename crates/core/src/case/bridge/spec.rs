@@ -135,7 +135,8 @@ pub struct CrossBeamSpec {
     /// Positions as fractions of the span length, each in [0, 1].
     pub span_fractions: Vec<f64>,
     /// Height of the cross-beam axis above the track-beam axes, m
-    /// (default 0).
+    /// (default 0), from the soffit to the running surface: the axis meets
+    /// the beams' inner faces, which its rigid arms tie it to.
     #[serde(default)]
     pub z_offset_m: f64,
     /// Spans (0-based) that have these cross-beams (default all).

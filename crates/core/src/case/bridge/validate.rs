@@ -5,7 +5,7 @@ use crate::case::bounds::{
     MAX_CANT_DEG, MAX_PIER_HEIGHT_M, MAX_SPAN_M, MAX_STRUCTURE_M, MAX_TRACK_LENGTH_M,
     MIN_CURVE_RADIUS_M,
 };
-use crate::case::bridge::spec::CurveSpec;
+use crate::case::bridge::spec::{BridgeSpec, CurveSpec};
 use crate::case::{CaseError, CaseSpec, Validator, sections};
 use crate::fe::{Continuity, MAX_NODES, Restraint, SupportKind};
 
@@ -173,6 +173,21 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
         sections::check_ref(spec, v, &format!("{p}.section"), &c.section)?;
         span_fractions(v, &format!("{p}.span_fractions"), &c.span_fractions)?;
         v.finite(&format!("{p}.z_offset_m"), c.z_offset_m)?;
+        // The rigid arms frame the cross-beam into the track beams' inner
+        // faces (fe::bridge): its axis must meet them, between the soffit
+        // and the running surface; outside, the "rigid arm" would be a
+        // stiff lever through air that no connection has.
+        // (to the micrometre: a box's centroid carries round-off)
+        let (top, bottom) = inner_face_extent_m(spec, v, b)?;
+        let (top, bottom) = ((top * 1e6).round() / 1e6, (bottom * 1e6).round() / 1e6);
+        v.check(
+            c.z_offset_m >= -bottom && c.z_offset_m <= top,
+            &format!("{p}.z_offset_m"),
+            c.z_offset_m,
+            format!(
+                "must put the cross-beam axis on the track beams' inner faces: a height in metres from -{bottom} (the soffit) to {top} (the running surface) above the beam axis"
+            ),
+        )?;
         span_list(
             v,
             &format!("{p}.spans"),
@@ -278,6 +293,38 @@ pub fn validate(spec: &CaseSpec, v: &Validator<'_>) -> Result<(), CaseError> {
         format!("is too small: the mesh would exceed {MAX_NODES} nodes"),
     )?;
     Ok(())
+}
+
+/// Extent of the track beams' side faces about their axis, m: (top, bottom)
+/// = the running surface above the axis (`running_surface_height_m`, else
+/// the section's top) and the soffit below it (the section's bottom, else
+/// `bearings.offset_below_axis_m`, else as deep as the top is high).
+fn inner_face_extent_m(
+    spec: &CaseSpec,
+    v: &Validator<'_>,
+    b: &BridgeSpec,
+) -> Result<(f64, f64), CaseError> {
+    let sec = sections::resolve(spec, v, "bridge.track_beam_section", &b.track_beam_section)?
+        .shape
+        .properties();
+    let top = b
+        .running_surface_height_m
+        .or(sec.top_above_axis_m)
+        .ok_or_else(|| {
+            v.error(
+                "bridge.running_surface_height_m",
+                "(missing)",
+                format!(
+                    "is required: section \"{}\" has no height_m",
+                    b.track_beam_section
+                ),
+            )
+        })?;
+    let bottom = sec
+        .bottom_below_axis_m
+        .or(b.bearings.offset_below_axis_m)
+        .unwrap_or(top);
+    Ok((top, bottom))
 }
 
 fn span_fractions(v: &Validator<'_>, path: &str, list: &[f64]) -> Result<(), CaseError> {
