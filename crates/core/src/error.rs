@@ -38,6 +38,22 @@ pub enum Error {
     Sweep(#[from] SweepError),
 }
 
+/// `e`'s message followed by its causes ([`std::error::Error::source`]),
+/// joined by ": " as the CLI prints them (anyhow's `{:#}`): the text that
+/// Python and the sweep's `error` column show. An error keeps its cause as a
+/// source and does not repeat it in its own message, so this is how its
+/// whole story is told in one line.
+pub fn error_chain(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        text.push_str(": ");
+        text.push_str(&c.to_string());
+        cause = c.source();
+    }
+    text
+}
+
 /// How a failure ends the process: the one place that decides the exit
 /// status of the front ends.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

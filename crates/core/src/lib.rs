@@ -60,7 +60,7 @@ mod layers;
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 // Errors and the exit status.
-pub use error::{Error, ExitStatus, Result};
+pub use error::{Error, ExitStatus, Result, error_chain};
 pub use indices::IndexError;
 pub use io::OutputError;
 pub use io::export::{ExportError, export_csv};

@@ -7,7 +7,7 @@
 //! failure (divergence, a singular matrix) is a `RuntimeError`.
 
 use monorail_vbi_core as core;
-use monorail_vbi_core::SweepError;
+use monorail_vbi_core::{SweepError, error_chain};
 use pyo3::exceptions::{PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -67,13 +67,13 @@ impl From<CoreError> for PyErr {
                 p.axis.as_deref().or(p.error.path()),
                 &p.error.message(),
             ),
-            core::Error::Index(i) => PyValueError::new_err(i.to_string()),
-            core::Error::Output(o) => PyOSError::new_err(o.to_string()),
+            core::Error::Index(i) => PyValueError::new_err(error_chain(&i)),
+            core::Error::Output(o) => PyOSError::new_err(error_chain(&o)),
             // An output directory in use or unwritable (`envelope(out=…)`).
             core::Error::Sweep(e @ (SweepError::OutDir { .. } | SweepError::Io { .. })) => {
-                PyOSError::new_err(e.to_string())
+                PyOSError::new_err(error_chain(&e))
             }
-            other => PyRuntimeError::new_err(other.to_string()),
+            other => PyRuntimeError::new_err(error_chain(&other)),
         }
     }
 }

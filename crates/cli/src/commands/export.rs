@@ -2,7 +2,7 @@
 //! log as CSV files, one per topic (`docs/outputs.md`, *export*).
 
 use super::UsageError;
-use monorail_vbi_core::{ExportError, export_csv};
+use monorail_vbi_core::{ExportError, error_chain, export_csv};
 use std::path::PathBuf;
 
 /// Arguments of `export`.
@@ -21,9 +21,7 @@ pub struct Args {
 pub fn run(args: Args) -> super::CliResult {
     let summary = match export_csv(&args.mcap, &args.csv) {
         Ok(s) => s,
-        Err(ExportError::Input { path, message }) => {
-            return Err(UsageError(format!("{path}: {message}")).into());
-        }
+        Err(e @ ExportError::Input { .. }) => return Err(UsageError(error_chain(&e)).into()),
         Err(ExportError::Output(e)) => return Err(e.into()),
         Err(e) => return Err(anyhow::Error::from(e).into()),
     };

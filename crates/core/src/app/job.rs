@@ -72,10 +72,7 @@ pub fn run_case_shared(
 pub fn create_parent_dir(path: &Path) -> Result<(), OutputError> {
     match path.parent() {
         Some(dir) if !dir.as_os_str().is_empty() => {
-            std::fs::create_dir_all(dir).map_err(|e| OutputError::Write {
-                path: dir.display().to_string(),
-                message: e.to_string(),
-            })
+            std::fs::create_dir_all(dir).map_err(|e| OutputError::write(dir.display(), "", e))
         }
         _ => Ok(()),
     }
@@ -84,10 +81,8 @@ pub fn create_parent_dir(path: &Path) -> Result<(), OutputError> {
 /// Writes `summary` as pretty JSON to `path`, atomically (temporary file in
 /// the same directory, renamed when complete).
 pub fn write_summary(path: &Path, summary: &Summary) -> Result<(), OutputError> {
-    let text = serde_json::to_string_pretty(summary).map_err(|e| OutputError::Write {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
+    let text = serde_json::to_string_pretty(summary)
+        .map_err(|e| OutputError::write(path.display(), "", e))?;
     write_atomic(path, text.as_bytes())
 }
 

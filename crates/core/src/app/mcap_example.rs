@@ -356,10 +356,8 @@ pub fn write_example(
         "title = \"synthetic MCAP example (not a simulation)\"\n\n[example]\nduration_s = {:?}\nrate_hz = {:?}\nscene_rate_hz = {:?}\ncars = {}\nspan_m = {SPAN_M:?}\nspeed_kmh = 60.0\n",
         options.duration_s, options.rate_hz, options.scene_rate_hz, options.cars
     );
-    let tree: toml::Table = toml::from_str(&case_text).map_err(|e| OutputError::Write {
-        path: path.display().to_string(),
-        message: format!("example case: {e}"),
-    })?;
+    let tree: toml::Table = toml::from_str(&case_text)
+        .map_err(|e| OutputError::write(path.display(), "example case", e))?;
     let hash = crate::case::hash_table(&tree);
     log.write_case("synthetic-example", &tree, &case_text, &hash)?;
     log.finish()

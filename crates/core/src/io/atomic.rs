@@ -36,17 +36,13 @@ impl AtomicFile {
     /// Starts writing `path`; its directory must exist.
     pub fn create(path: impl AsRef<Path>) -> Result<AtomicFile, OutputError> {
         let path = path.as_ref().to_path_buf();
-        let err = |m: String| OutputError::Write {
-            path: path.display().to_string(),
-            message: m,
-        };
         let dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        let name = path
-            .file_name()
-            .ok_or_else(|| err("the path has no file name".into()))?;
+        let name = path.file_name().ok_or_else(|| {
+            OutputError::write_without_cause(path.display(), "the path has no file name")
+        })?;
         let prefix = format!(".{}.", name.to_string_lossy());
         let mut builder = tempfile::Builder::new();
         builder.prefix(&prefix).suffix(".tmp");
@@ -58,10 +54,11 @@ impl AtomicFile {
             builder.permissions(std::fs::Permissions::from_mode(0o666));
         }
         let file = builder.tempfile_in(&dir).map_err(|e| {
-            err(format!(
-                "cannot create a temporary file in {}: {e}",
-                dir.display()
-            ))
+            OutputError::write(
+                path.display(),
+                format!("cannot create a temporary file in {}", dir.display()),
+                e,
+            )
         })?;
         Ok(AtomicFile {
             temp: BufWriter::with_capacity(BUFFER_BYTES, file),
@@ -79,21 +76,18 @@ impl AtomicFile {
     /// final path is untouched (or, if only the directory sync failed, the
     /// new file is in place and the error says so).
     pub fn commit(self) -> Result<(), OutputError> {
-        let err = |m: String| OutputError::Write {
-            path: self.path.display().to_string(),
-            message: m,
-        };
+        let err = |what: &str, e: std::io::Error| OutputError::write(self.path.display(), what, e);
         let file = self
             .temp
             .into_inner()
-            .map_err(|e| err(e.error().to_string()))?;
+            .map_err(|e| err("", e.into_error()))?;
         file.as_file()
             .sync_all()
-            .map_err(|e| err(format!("cannot sync the temporary file: {e}")))?;
+            .map_err(|e| err("cannot sync the temporary file", e))?;
         // On failure the temporary is dropped, which removes it.
         file.persist(&self.path)
-            .map_err(|e| err(format!("cannot rename the temporary file: {}", e.error)))?;
-        sync_dir(&self.path).map_err(|e| err(format!("cannot sync its directory: {e}")))
+            .map_err(|e| err("cannot rename the temporary file", e.error))?;
+        sync_dir(&self.path).map_err(|e| err("cannot sync its directory", e))
     }
 }
 
@@ -138,10 +132,8 @@ impl Seek for AtomicFile {
 /// Writes `bytes` to `path` through an [`AtomicFile`].
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     let mut f = AtomicFile::create(path)?;
-    f.write_all(bytes).map_err(|e| OutputError::Write {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
+    f.write_all(bytes)
+        .map_err(|e| OutputError::write(path.display(), "", e))?;
     f.commit()
 }
 

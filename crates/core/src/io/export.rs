@@ -32,8 +32,11 @@ pub enum ExportError {
     Input {
         /// The file or directory.
         path: String,
-        /// What is wrong.
+        /// What is wrong (without its cause).
         message: String,
+        /// The cause (an I/O, MCAP or JSON error), if any.
+        #[source]
+        source: Option<Box<dyn std::error::Error + Send + Sync>>,
     },
     /// A file could not be written.
     #[error(transparent)]
@@ -121,14 +124,18 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
     let input = |message: String| ExportError::Input {
         path: mcap_path.display().to_string(),
         message,
+        source: None,
     };
-    let write_err = |path: &Path, e: &dyn std::fmt::Display| {
-        ExportError::Output(OutputError::Write {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })
+    let input_from =
+        |message: &str, e: Box<dyn std::error::Error + Send + Sync>| ExportError::Input {
+            path: mcap_path.display().to_string(),
+            message: message.to_string(),
+            source: Some(e),
+        };
+    let write_err = |path: &Path, e: std::io::Error| {
+        ExportError::Output(OutputError::write(path.display(), "", e))
     };
-    let mut f = File::open(mcap_path).map_err(|e| input(format!("cannot open: {e}")))?;
+    let mut f = File::open(mcap_path).map_err(|e| input_from("cannot open", e.into()))?;
     if !f.metadata().map(|m| m.is_file()).unwrap_or(false) {
         return Err(input("not a regular file".into()));
     }
@@ -141,6 +148,7 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
                 path: out_dir.display().to_string(),
                 message: "already exists and is not an empty directory: give a new directory"
                     .into(),
+                source: None,
             });
         }
     }
@@ -148,7 +156,7 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    std::fs::create_dir_all(&parent).map_err(|e| write_err(&parent, &e))?;
+    std::fs::create_dir_all(&parent).map_err(|e| write_err(&parent, e))?;
     let name = out_dir
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -158,7 +166,7 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
         .prefix(&format!(".{name}."))
         .suffix(".tmp")
         .tempdir_in(&parent)
-        .map_err(|e| write_err(&parent, &e))?;
+        .map_err(|e| write_err(&parent, e))?;
 
     let mut schemas: BTreeMap<u16, Option<Vec<String>>> = BTreeMap::new();
     // Channel id → index into `open` (None: a structured topic).
@@ -168,18 +176,18 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
     let mut reader = LinearReader::new();
     let mut magic_seen = false;
     while let Some(event) = reader.next_event() {
-        let event = event.map_err(|e| input(format!("not a readable MCAP file: {e}")))?;
+        let event = event.map_err(|e| input_from("not a readable MCAP file", e.into()))?;
         match event {
             LinearReadEvent::ReadRequest(n) => {
                 let read = f
                     .read(reader.insert(n))
-                    .map_err(|e| input(format!("cannot read: {e}")))?;
+                    .map_err(|e| input_from("cannot read", e.into()))?;
                 reader.notify_read(read);
             }
             LinearReadEvent::Record { opcode, data } => {
                 magic_seen = true;
                 let record = ::mcap::parse_record(opcode, data)
-                    .map_err(|e| input(format!("a record cannot be read: {e}")))?;
+                    .map_err(|e| input_from("a record cannot be read", e.into()))?;
                 match record {
                     Record::Schema { header, data } => {
                         let cols = (header.encoding == super::mcap::SCHEMA_ENCODING)
@@ -199,12 +207,12 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
                                 })?;
                                 let path = tmp.path().join(&rel);
                                 if let Some(dir) = path.parent() {
-                                    std::fs::create_dir_all(dir).map_err(|e| write_err(dir, &e))?;
+                                    std::fs::create_dir_all(dir).map_err(|e| write_err(dir, e))?;
                                 }
-                                let file = File::create(&path).map_err(|e| write_err(&path, &e))?;
+                                let file = File::create(&path).map_err(|e| write_err(&path, e))?;
                                 let mut out = BufWriter::new(file);
                                 writeln!(out, "{}", columns.join(","))
-                                    .map_err(|e| write_err(&path, &e))?;
+                                    .map_err(|e| write_err(&path, e))?;
                                 open.push(Open {
                                     topic: ch.topic.clone(),
                                     file: rel,
@@ -232,10 +240,13 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
                         let o = &mut open[k];
                         let msg: serde_json::Map<String, Value> = serde_json::from_slice(&data)
                             .map_err(|e| {
-                                input(format!(
-                                    "{} at {} ns: not a JSON object: {e}",
-                                    o.topic, header.log_time
-                                ))
+                                input_from(
+                                    &format!(
+                                        "{} at {} ns: not a JSON object",
+                                        o.topic, header.log_time
+                                    ),
+                                    e.into(),
+                                )
                             })?;
                         let path = &o.file;
                         for (j, c) in o.columns.iter().enumerate() {
@@ -246,9 +257,9 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
                                 )));
                             };
                             let sep = if j == 0 { "" } else { "," };
-                            write!(o.out, "{sep}{v}").map_err(|e| write_err(path, &e))?;
+                            write!(o.out, "{sep}{v}").map_err(|e| write_err(path, e))?;
                         }
-                        writeln!(o.out).map_err(|e| write_err(path, &e))?;
+                        writeln!(o.out).map_err(|e| write_err(path, e))?;
                         o.rows += 1;
                     }
                     _ => {}
@@ -268,8 +279,11 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
     let mut topics = Vec::with_capacity(open.len());
     for o in open {
         let path = tmp.path().join(&o.file);
-        let file = o.out.into_inner().map_err(|e| write_err(&path, &e))?;
-        file.sync_all().map_err(|e| write_err(&path, &e))?;
+        let file = o
+            .out
+            .into_inner()
+            .map_err(|e| write_err(&path, e.into_error()))?;
+        file.sync_all().map_err(|e| write_err(&path, e))?;
         topics.push(ExportedTopic {
             topic: o.topic,
             file: o.file,
@@ -284,7 +298,7 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
     }
     if let Err(e) = std::fs::rename(&tmp_path, out_dir) {
         let _ = std::fs::remove_dir_all(&tmp_path);
-        return Err(write_err(out_dir, &e));
+        return Err(write_err(out_dir, e));
     }
     topics.sort_by(|a, b| a.topic.cmp(&b.topic));
     skipped.sort();
@@ -298,6 +312,37 @@ pub fn export_csv(mcap_path: &Path, out_dir: &Path) -> Result<ExportSummary, Exp
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn input_errors_keep_their_cause_as_source() {
+        use crate::io::mcap::tests::chain;
+        use std::error::Error as _;
+        let d = tempfile::tempdir().unwrap();
+        let missing = d.path().join("missing.mcap");
+        let e = export_csv(&missing, &d.path().join("out")).unwrap_err();
+        assert!(matches!(e, ExportError::Input { .. }), "{e}");
+        let io = e
+            .source()
+            .and_then(|s| s.downcast_ref::<std::io::Error>())
+            .expect("an io::Error source");
+        assert_eq!(e.to_string(), format!("{}: cannot open", missing.display()));
+        assert_eq!(
+            chain(&e),
+            format!("{}: cannot open: {io}", missing.display())
+        );
+        // Not an MCAP file: the library's error is the source.
+        let text = d.path().join("text.mcap");
+        std::fs::write(&text, b"not an mcap file at all").unwrap();
+        let e = export_csv(&text, &d.path().join("out")).unwrap_err();
+        let m = e
+            .source()
+            .and_then(|s| s.downcast_ref::<::mcap::McapError>())
+            .expect("an McapError source");
+        assert_eq!(
+            chain(&e),
+            format!("{}: not a readable MCAP file: {m}", text.display())
+        );
+    }
 
     #[test]
     fn topics_map_to_relative_csv_paths_only() {

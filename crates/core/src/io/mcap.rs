@@ -195,10 +195,7 @@ impl McapLog {
                 ::mcap::LIBRARY_IDENTIFIER
             ))
             .create(file)
-            .map_err(|e| OutputError::Mcap {
-                path: path.display().to_string(),
-                message: e.to_string(),
-            })?;
+            .map_err(|e| OutputError::mcap(path.display(), "", e))?;
         Ok(McapLog {
             path,
             id: NEXT_LOG_ID.fetch_add(1, Ordering::Relaxed),
@@ -325,10 +322,8 @@ impl McapLog {
             .and_then(|schema_id| {
                 writer.add_channel(schema_id, topic, MESSAGE_ENCODING, &BTreeMap::new())
             });
-        let id = added.map_err(|e| OutputError::Mcap {
-            path,
-            message: format!("cannot add channel {topic}: {e}"),
-        })?;
+        let id =
+            added.map_err(|e| OutputError::mcap(path, format!("cannot add channel {topic}"), e))?;
         self.schemas
             .insert(schema_name.to_string(), schema_json.to_string());
         self.channels.push(Channel {
@@ -414,10 +409,7 @@ impl McapLog {
         };
         self.writer_mut()?
             .attach(&attachment)
-            .map_err(|e| OutputError::Mcap {
-                path,
-                message: format!("cannot attach {name}: {e}"),
-            })
+            .map_err(|e| OutputError::mcap(path, format!("cannot attach {name}"), e))
     }
 
     /// Writes a metadata record (string → string map).
@@ -433,10 +425,7 @@ impl McapLog {
         };
         self.writer_mut()?
             .write_metadata(&record)
-            .map_err(|e| OutputError::Mcap {
-                path,
-                message: format!("cannot write metadata {name}: {e}"),
-            })
+            .map_err(|e| OutputError::mcap(path, format!("cannot write metadata {name}"), e))
     }
 
     /// Records the resolved case from its parts (a label, the resolved
@@ -466,21 +455,17 @@ impl McapLog {
     /// final path. Until this returns `Ok`, nothing exists at that path.
     pub fn finish(mut self) -> Result<LogSummary, OutputError> {
         let path_s = self.path.display().to_string();
-        let mcap_err = |e: ::mcap::McapError| OutputError::Mcap {
-            path: path_s.clone(),
-            message: e.to_string(),
-        };
-        let write_err = |e: &dyn std::fmt::Display| OutputError::Write {
-            path: path_s.clone(),
-            message: e.to_string(),
-        };
         let mut writer = self
             .writer
             .take()
-            .ok_or_else(|| write_err(&"already finished"))?;
-        let summary = writer.finish().map_err(mcap_err)?;
+            .ok_or_else(|| OutputError::write_without_cause(&path_s, "already finished"))?;
+        let summary = writer
+            .finish()
+            .map_err(|e| OutputError::mcap(&path_s, "", e))?;
         let mut file = writer.into_inner();
-        let bytes = file.stream_position().map_err(|e| write_err(&e))?;
+        let bytes = file
+            .stream_position()
+            .map_err(|e| OutputError::write(&path_s, "", e))?;
         // On failure the temporary is removed.
         file.commit()?;
         let stats = summary.stats.unwrap_or_default();
@@ -502,10 +487,9 @@ impl McapLog {
 
     fn writer_mut(&mut self) -> Result<&mut FileWriter, OutputError> {
         let path = self.path.display().to_string();
-        self.writer.as_mut().ok_or(OutputError::Write {
-            path,
-            message: "the log is finished".into(),
-        })
+        self.writer
+            .as_mut()
+            .ok_or_else(|| OutputError::write_without_cause(path, "the log is finished"))
     }
 
     /// Checks the handle belongs to this log and time does not go back;
@@ -546,16 +530,19 @@ impl McapLog {
             publish_time: t_ns,
         };
         let Some(writer) = self.writer.as_mut() else {
-            return Err(OutputError::Write {
-                path: path.display().to_string(),
-                message: "the log is finished".into(),
-            });
+            return Err(OutputError::write_without_cause(
+                path.display(),
+                "the log is finished",
+            ));
         };
         writer
             .write_to_known_channel(&header, &self.buf)
-            .map_err(|e| OutputError::Mcap {
-                path: path.display().to_string(),
-                message: format!("cannot write a message on {}: {e}", ch.topic),
+            .map_err(|e| {
+                OutputError::mcap(
+                    path.display(),
+                    format!("cannot write a message on {}", ch.topic),
+                    e,
+                )
             })?;
         ch.last_ns = Some(t_ns);
         ch.count += 1;
@@ -784,4 +771,4 @@ impl serde_json::ser::Formatter for NoNullFormatter {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

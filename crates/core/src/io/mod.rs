@@ -18,25 +18,83 @@ pub mod foxglove;
 pub mod mcap;
 pub mod schema;
 
+/// `": {text}"`, or nothing for an empty `text`.
+fn colon(text: &str) -> String {
+    if text.is_empty() {
+        String::new()
+    } else {
+        format!(": {text}")
+    }
+}
+
+impl OutputError {
+    /// [`OutputError::Write`] of `path` caused by `source`, with `context`
+    /// (possibly empty) saying what was being done.
+    pub(crate) fn write(
+        path: impl std::fmt::Display,
+        context: impl Into<String>,
+        source: impl Into<Box<dyn std::error::Error + Send + Sync>>,
+    ) -> Self {
+        OutputError::Write {
+            path: path.to_string(),
+            context: context.into(),
+            source: Some(source.into()),
+        }
+    }
+
+    /// [`OutputError::Write`] of `path` with no cause but `what`.
+    pub(crate) fn write_without_cause(
+        path: impl std::fmt::Display,
+        what: impl Into<String>,
+    ) -> Self {
+        OutputError::Write {
+            path: path.to_string(),
+            context: what.into(),
+            source: None,
+        }
+    }
+
+    /// [`OutputError::Mcap`] of `path` caused by `source`, with `context`.
+    pub(crate) fn mcap(
+        path: impl std::fmt::Display,
+        context: impl Into<String>,
+        source: ::mcap::McapError,
+    ) -> Self {
+        OutputError::Mcap {
+            path: path.to_string(),
+            context: context.into(),
+            source,
+        }
+    }
+}
+
 /// Errors while writing outputs.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum OutputError {
     /// A file could not be written.
-    #[error("cannot write {path}: {message}")]
+    #[error("cannot write {path}{}", colon(context))]
     Write {
         /// File path.
         path: String,
-        /// What went wrong.
-        message: String,
+        /// What was being done when it failed ("cannot sync the temporary
+        /// file"), or what is wrong when nothing else is ("the log is
+        /// finished"); empty when the cause says it all.
+        context: String,
+        /// The cause (an I/O error, a serializer's error), if any.
+        #[source]
+        source: Option<Box<dyn std::error::Error + Send + Sync>>,
     },
     /// The MCAP library rejected a record or could not write it.
-    #[error("cannot write MCAP file {path}: {message}")]
+    #[error("cannot write MCAP file {path}{}", colon(context))]
     Mcap {
         /// File path (the final name; the data go to a temporary beside it).
         path: String,
-        /// What went wrong.
-        message: String,
+        /// What was being written ("cannot add channel /x"), or empty.
+        context: String,
+        /// The MCAP library's error.
+        #[source]
+        source: ::mcap::McapError,
     },
     /// A message is earlier than the previous message on its channel (log
     /// times must be non-decreasing per channel).

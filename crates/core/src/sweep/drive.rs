@@ -6,6 +6,7 @@ use super::error::SweepError;
 use super::grid::Grid;
 use super::journal::Outcome;
 use super::runner::{CaseRow, CaseRunner, McapRequest};
+use crate::error::error_chain;
 use std::collections::HashSet;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -34,10 +35,7 @@ pub(crate) fn build_pool(jobs: usize) -> Result<(usize, rayon::ThreadPool), Swee
         .num_threads(jobs)
         .thread_name(|i| format!("sweep-{i}"))
         .build()
-        .map_err(|e| SweepError::Pool {
-            jobs,
-            message: e.to_string(),
-        })?;
+        .map_err(|source| SweepError::Pool { jobs, source })?;
     Ok((jobs, pool))
 }
 
@@ -132,10 +130,10 @@ pub(super) fn run_one(
             .join("; "),
         environmental,
     };
-    let case = grid.case(k).map_err(|e| fail(e.to_string(), false))?;
+    let case = grid.case(k).map_err(|e| fail(error_chain(&e), false))?;
     match catch_unwind(AssertUnwindSafe(|| runner.run(&case, mcap))) {
         Ok(Ok(row)) => Ok(row),
-        Ok(Err(e)) => Err(fail(e.to_string(), is_environmental(&e))),
+        Ok(Err(e)) => Err(fail(error_chain(&e), is_environmental(&e))),
         Err(payload) => Err(fail(
             format!("the runner panicked: {}", panic_message(payload.as_ref())),
             false,

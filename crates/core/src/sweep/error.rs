@@ -27,12 +27,17 @@ pub enum SweepError {
         reason: String,
     },
     /// An output file cannot be written or read back.
-    #[error("{path}: {message}")]
+    #[error("{path}{}", colon(context))]
     Io {
         /// The file.
         path: String,
-        /// What went wrong.
-        message: String,
+        /// What was being done, or what is wrong when nothing else is (a
+        /// journal line that is not an entry); empty when the cause says it
+        /// all.
+        context: String,
+        /// The cause (an I/O, CSV or JSON error), if any.
+        #[source]
+        source: Option<Box<dyn std::error::Error + Send + Sync>>,
     },
     /// A case could not write its output (no space left, permission
     /// denied, a removed directory): not a failure of the case, so the sweep
@@ -64,12 +69,14 @@ pub enum SweepError {
         max: usize,
     },
     /// The thread pool cannot be built.
-    #[error("cannot start {jobs} worker threads: {message}")]
+    #[error("cannot start {jobs} worker threads")]
     Pool {
         /// Requested threads.
         jobs: usize,
-        /// The operating system's message.
-        message: String,
+        /// Why rayon could not build the pool (the operating system's
+        /// message).
+        #[source]
+        source: rayon::ThreadPoolBuildError,
     },
     /// The sweep was stopped (Ctrl-C, SIGTERM) before every case ran; the
     /// finished cases are kept and `--resume` continues.
@@ -140,16 +147,112 @@ impl SweepError {
         )
     }
 
-    pub(crate) fn io(path: &std::path::Path, e: impl std::fmt::Display) -> Self {
+    /// [`SweepError::Io`] of `path` caused by `e`.
+    pub(crate) fn io(
+        path: &std::path::Path,
+        e: impl Into<Box<dyn std::error::Error + Send + Sync>>,
+    ) -> Self {
         SweepError::Io {
             path: path.display().to_string(),
-            message: e.to_string(),
+            context: String::new(),
+            source: Some(e.into()),
         }
+    }
+
+    /// [`SweepError::Io`] of `path` with no cause but `what`.
+    pub(crate) fn io_without_cause(path: &std::path::Path, what: impl Into<String>) -> Self {
+        SweepError::Io {
+            path: path.display().to_string(),
+            context: what.into(),
+            source: None,
+        }
+    }
+}
+
+/// `": {text}"`, or nothing for an empty `text`.
+fn colon(text: &str) -> String {
+    if text.is_empty() {
+        String::new()
+    } else {
+        format!(": {text}")
     }
 }
 
 impl From<CaseError> for SweepError {
     fn from(e: CaseError) -> Self {
         SweepError::Grid(e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::error_chain;
+    use std::error::Error as _;
+
+    #[test]
+    fn io_error_keeps_its_cause_as_source() {
+        let d = tempfile::tempdir().unwrap();
+        let path = d.path().join("no-dir").join("journal.jsonl");
+        let io = std::fs::File::open(&path).unwrap_err();
+        let old = format!("{}: {io}", path.display());
+        let e = SweepError::io(&path, io);
+        assert!(
+            e.source()
+                .and_then(|s| s.downcast_ref::<std::io::Error>())
+                .is_some()
+        );
+        assert_eq!(e.to_string(), path.display().to_string());
+        assert_eq!(error_chain(&e), old);
+        // Through the top-level error, as the sweep's `error` column and
+        // Python print it.
+        assert_eq!(error_chain(&crate::Error::Sweep(e)), old);
+        let e = SweepError::io_without_cause(&path, "the line at byte 3 is not a journal entry");
+        assert!(e.source().is_none());
+        assert_eq!(
+            error_chain(&e),
+            format!(
+                "{}: the line at byte 3 is not a journal entry",
+                path.display()
+            )
+        );
+    }
+
+    #[test]
+    fn an_output_error_keeps_its_cause_through_the_sweep() {
+        let d = tempfile::tempdir().unwrap();
+        let path = d.path().join("no-dir").join("results.csv");
+        let e = super::super::files::create(&path).err().unwrap();
+        assert!(matches!(e, SweepError::Io { .. }), "{e}");
+        let io = e
+            .source()
+            .and_then(|s| s.downcast_ref::<std::io::Error>())
+            .expect("an io::Error source");
+        // As before: `P: cannot create a temporary file in D: <io error>`.
+        assert_eq!(
+            error_chain(&e),
+            format!(
+                "{}: cannot create a temporary file in {}: {io}",
+                path.display(),
+                path.parent().unwrap().display()
+            )
+        );
+    }
+
+    #[test]
+    fn pool_error_keeps_rayons_error_as_source() {
+        // The second global pool cannot be built (the first may already
+        // be, with these same default settings).
+        let _ = rayon::ThreadPoolBuilder::new().build_global();
+        let source = rayon::ThreadPoolBuilder::new().build_global().unwrap_err();
+        let old = format!("cannot start 3 worker threads: {source}");
+        let e = SweepError::Pool { jobs: 3, source };
+        assert!(
+            e.source()
+                .and_then(|s| s.downcast_ref::<rayon::ThreadPoolBuildError>())
+                .is_some()
+        );
+        assert_eq!(e.to_string(), "cannot start 3 worker threads");
+        assert_eq!(error_chain(&e), old);
     }
 }

@@ -19,10 +19,20 @@ pub(crate) fn commit(file: AtomicFile) -> Result<(), SweepError> {
 /// An output error as a sweep error (`<path>: <message>`).
 fn output_error(e: OutputError) -> SweepError {
     match e {
-        OutputError::Write { path, message } => SweepError::Io { path, message },
+        OutputError::Write {
+            path,
+            context,
+            source,
+        } => SweepError::Io {
+            path,
+            context,
+            source,
+        },
+        // Displayed after an empty path, as ": <the error and its causes>".
         other => SweepError::Io {
             path: String::new(),
-            message: other.to_string(),
+            context: String::new(),
+            source: Some(Box::new(other)),
         },
     }
 }

@@ -293,7 +293,7 @@ impl JournalReader {
         self.line.clear();
         self.reader.read_line(&mut self.line).map_err(io)?;
         Entry::decode(&self.line).ok_or_else(|| {
-            SweepError::io(
+            SweepError::io_without_cause(
                 &self.path,
                 format!("the line at byte {offset} is not a journal entry"),
             )

@@ -182,7 +182,7 @@ pub(crate) struct ResultsWriter {
     line: Vec<u8>,
 }
 
-fn csv_error(path: &Path, e: impl std::fmt::Display) -> SweepError {
+fn csv_error(path: &Path, e: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> SweepError {
     SweepError::io(path, e)
 }
 

@@ -245,7 +245,7 @@ pub fn envelopes(
                     {
                         Failure::Run(m) => m,
                         Failure::Journal(e) => {
-                            let m = e.to_string();
+                            let m = crate::error::error_chain(&e);
                             io_error = Some(e);
                             m
                         }
@@ -286,13 +286,13 @@ fn evaluate(
         .map(|case| {
             let c = case
                 .with_overrides([(key, toml::Value::Float(x))])
-                .map_err(|e: CaseError| Failure::Run(e.to_string()))?;
+                .map_err(|e: CaseError| Failure::Run(crate::error::error_chain(&e)))?;
             let hash = c.input_hash();
             if let Some(e) = journal.and_then(|j| j.get(&hash)) {
                 return Ok(e.clone());
             }
             let out = super::job::run_case_shared(&c, None, Some(shared))
-                .map_err(|e| Failure::Run(e.to_string()))?;
+                .map_err(|e| Failure::Run(crate::error::error_chain(&e)))?;
             let e = Evaluation::from_indices(&out.summary.indices);
             if let Some(j) = journal {
                 j.record(&hash, &e).map_err(Failure::Journal)?;

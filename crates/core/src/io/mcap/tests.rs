@@ -372,3 +372,70 @@ fn verify_accepts_a_finished_log_and_refuses_truncated_ones() {
     fs::write(&path, b"not an mcap file at all, but long enough").unwrap();
     assert!(verify_file(&path).is_err());
 }
+
+/// The message and its causes joined by ": ", as `crate::error_chain`
+/// renders them (which `io` does not import).
+pub(crate) fn chain(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        text = format!("{text}: {c}");
+        cause = c.source();
+    }
+    text
+}
+
+#[test]
+fn write_error_keeps_its_io_error_as_source_and_its_old_message() {
+    let d = dir();
+    let missing = d.path().join("no-such-dir");
+    let path = missing.join("x.mcap");
+    let err = McapLog::create(&path, &LogOptions::default()).unwrap_err();
+    let source = std::error::Error::source(&err).expect("a source");
+    let io = source
+        .downcast_ref::<std::io::Error>()
+        .expect("an io::Error source");
+    assert_eq!(io.kind(), std::io::ErrorKind::NotFound, "{io}");
+    // The message does not repeat the cause; the chain is the old message.
+    assert_eq!(
+        err.to_string(),
+        format!(
+            "cannot write {}: cannot create a temporary file in {}",
+            path.display(),
+            missing.display()
+        )
+    );
+    assert_eq!(
+        chain(&err),
+        format!(
+            "cannot write {}: cannot create a temporary file in {}: {io}",
+            path.display(),
+            missing.display()
+        )
+    );
+    // A write error with no cause: its message alone.
+    let err = OutputError::write_without_cause("x.mcap", "the log is finished");
+    assert!(std::error::Error::source(&err).is_none());
+    assert_eq!(chain(&err), "cannot write x.mcap: the log is finished");
+}
+
+#[test]
+fn mcap_error_keeps_the_libraries_error_as_source() {
+    let err = OutputError::mcap(
+        "x.mcap",
+        "cannot add channel /a",
+        ::mcap::McapError::UnknownChannel(1, 2),
+    );
+    let source = std::error::Error::source(&err).expect("a source");
+    let m = source
+        .downcast_ref::<::mcap::McapError>()
+        .expect("an McapError source");
+    assert_eq!(
+        err.to_string(),
+        "cannot write MCAP file x.mcap: cannot add channel /a"
+    );
+    assert_eq!(
+        chain(&err),
+        format!("cannot write MCAP file x.mcap: cannot add channel /a: {m}")
+    );
+}
