@@ -72,7 +72,7 @@ pub use app::input_schema::text as schema_text;
 pub use app::template::{Template, TemplateBridge, TemplateVehicle, template};
 pub use case::overrides::parse_set;
 pub use case::vehicle::VehicleSpec;
-pub use case::{Case, CaseError, read_toml_file};
+pub use case::{Case, CaseError, Cause, read_toml_file};
 
 // One case: the bridge and its modes, the prepared run, the run end to end
 // with its MCAP log, and what it returns.

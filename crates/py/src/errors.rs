@@ -51,7 +51,7 @@ fn case_error_with(message: String, file: &str, path: Option<&str>, detail: &str
 }
 
 fn case_error(c: &core::CaseError) -> PyErr {
-    case_error_with(c.to_string(), c.file(), c.path(), &c.message())
+    case_error_with(error_chain(c), c.file(), c.path(), &c.message())
 }
 
 impl From<CoreError> for PyErr {

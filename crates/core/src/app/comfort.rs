@@ -7,7 +7,7 @@
 //! allowed, fields trimmed). Every problem is a [`CaseError`] naming the
 //! file, the column and the line.
 
-use crate::case::CaseError;
+use crate::case::{CaseError, Cause};
 use crate::indices::{
     ComfortSummary, Direction, IndexError, comfort_summary, sampling_rate_from_times,
 };
@@ -28,10 +28,7 @@ pub struct ComfortCsv {
 fn read(path: &Path) -> Result<NumericTable, CaseError> {
     let file = path.display().to_string();
     let csv_error = |e: CsvError| match e {
-        CsvError::Io { source } => CaseError::Io {
-            file: file.clone(),
-            message: source.to_string(),
-        },
+        CsvError::Io { source } => CaseError::io(&file, source),
         CsvError::NotANumber {
             line, name, field, ..
         } => CaseError::invalid(
@@ -42,7 +39,7 @@ fn read(path: &Path) -> Result<NumericTable, CaseError> {
         ),
         other => CaseError::Syntax {
             file: file.clone(),
-            message: other.to_string(),
+            source: Cause::new(other),
         },
     };
     let csv = NumericCsv::open(path, CsvOptions::default()).map_err(csv_error)?;

@@ -165,10 +165,8 @@ pub fn template(
 
     // Checked as `run` reads it: the vehicle file inlined as [vehicle].
     let parse = |text: &str, file: &str| {
-        text.parse::<toml::Table>().map_err(|e| CaseError::Syntax {
-            file: file.to_string(),
-            message: e.to_string().trim_end().to_string(),
-        })
+        text.parse::<toml::Table>()
+            .map_err(|e| CaseError::syntax(file, e))
     };
     let mut tree = parse(&case, CASE_FILE)?;
     if let Some(toml::Value::Table(train)) = tree.get_mut("train") {

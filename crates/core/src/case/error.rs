@@ -3,6 +3,68 @@
 
 use crate::irregularity::MeasuredError;
 use std::fmt;
+use std::sync::Arc;
+
+/// The cause of a [`CaseError::Io`] or [`CaseError::Syntax`]: the error of
+/// the reader (an I/O error, the TOML or CSV parser's error) and its text as
+/// the user sees it, each line cut to [`MAX_ECHO_LINE`] characters (a parser
+/// quotes the offending line, which may be 200 kB long).
+///
+/// Its `Display` is that text, the whole of the error's message, so its
+/// `source()` is `None`: returning the reader's error too would print its
+/// message twice in every chain (anyhow's `{:#}`, [`crate::error_chain`]).
+/// The error itself is [`Cause::get_ref`]. Held in an `Arc` so that
+/// `CaseError` stays `Clone`; two causes are equal when they read the same.
+#[derive(Debug, Clone)]
+pub struct Cause {
+    /// The error's message, each line shortened.
+    text: String,
+    /// The reader's error.
+    error: Arc<dyn std::error::Error + Send + Sync>,
+}
+
+impl Cause {
+    /// The cause `error`, shown as its message with each line shortened.
+    pub fn new(error: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> Self {
+        let error: Box<dyn std::error::Error + Send + Sync> = error.into();
+        Self::with_text(error.to_string(), error)
+    }
+
+    /// The cause `error`, shown as `text` (each line shortened) instead of
+    /// its own message: its message with a trailing newline trimmed, or
+    /// without the file label that the [`CaseError`] names already.
+    pub(crate) fn with_text(
+        text: impl AsRef<str>,
+        error: impl Into<Box<dyn std::error::Error + Send + Sync>>,
+    ) -> Self {
+        Cause {
+            text: shorten_lines(text.as_ref()).into_owned(),
+            error: Arc::from(error.into()),
+        }
+    }
+
+    /// The reader's error (`std::io::Error`, `toml::de::Error`, …), for a
+    /// caller that wants its type (`downcast_ref`).
+    pub fn get_ref(&self) -> &(dyn std::error::Error + Send + Sync + 'static) {
+        &*self.error
+    }
+}
+
+impl fmt::Display for Cause {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+impl std::error::Error for Cause {}
+
+impl PartialEq for Cause {
+    /// Equal when the user reads the same: the errors themselves are not
+    /// comparable (`std::io::Error` is not `PartialEq`).
+    fn eq(&self, other: &Self) -> bool {
+        self.text == other.text
+    }
+}
 
 /// An error in a case, vehicle, grid or data file supplied by the user.
 ///
@@ -15,15 +77,17 @@ pub enum CaseError {
     Io {
         /// File label.
         file: String,
-        /// Operating-system message.
-        message: String,
+        /// The I/O error.
+        #[source]
+        source: Cause,
     },
     /// The file is not valid TOML (or CSV).
     Syntax {
         /// File label.
         file: String,
-        /// Parser message, with line and column where known.
-        message: String,
+        /// The parser's error, with line and column where known.
+        #[source]
+        source: Cause,
     },
     /// A key that the format does not have.
     UnknownKey {
@@ -85,6 +149,23 @@ impl CaseError {
         }
     }
 
+    /// A [`CaseError::Io`]: the file `file` cannot be read.
+    pub(crate) fn io(file: impl Into<String>, e: std::io::Error) -> Self {
+        CaseError::Io {
+            file: file.into(),
+            source: Cause::new(e),
+        }
+    }
+
+    /// A [`CaseError::Syntax`]: the TOML parser's error `e` in `file`.
+    pub(crate) fn syntax(file: impl Into<String>, e: toml::de::Error) -> Self {
+        CaseError::Syntax {
+            file: file.into(),
+            // The parser's message ends with a newline.
+            source: Cause::with_text(e.to_string().trim_end(), e),
+        }
+    }
+
     /// The dotted key path the error is about, if any.
     pub fn path(&self) -> Option<&str> {
         match self {
@@ -121,9 +202,10 @@ impl CaseError {
         self
     }
 
-    /// The message without the file label.
+    /// The message without the file label, with its cause
+    /// ([`crate::error_chain`]).
     pub fn message(&self) -> String {
-        let full = self.to_string();
+        let full = crate::error::error_chain(self);
         let prefix = format!("{}: ", self.file());
         full.strip_prefix(&prefix)
             .map(str::to_string)
@@ -139,11 +221,11 @@ impl From<MeasuredError> for CaseError {
         match e {
             MeasuredError::Io { source, .. } => CaseError::Io {
                 file,
-                message: source.to_string(),
+                source: Cause::new(source),
             },
             MeasuredError::Csv { source, .. } => CaseError::Syntax {
                 file,
-                message: source.to_string(),
+                source: Cause::new(source),
             },
             MeasuredError::Invalid {
                 place,
@@ -162,7 +244,10 @@ impl From<MeasuredError> for CaseError {
                 let message = full
                     .strip_prefix(&format!("{file}: "))
                     .map_or(full.clone(), str::to_string);
-                CaseError::Syntax { file, message }
+                CaseError::Syntax {
+                    source: Cause::with_text(message, other),
+                    file,
+                }
             }
         }
     }
@@ -197,14 +282,9 @@ fn shorten_lines(s: &str) -> std::borrow::Cow<'_, str> {
 impl fmt::Display for CaseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CaseError::Io { file, message } => write!(
-                f,
-                "{file}: cannot read the file: {}",
-                shorten_lines(message)
-            ),
-            CaseError::Syntax { file, message } => {
-                write!(f, "{file}: syntax error: {}", shorten_lines(message))
-            }
+            // The cause is the source ([`Cause`]): not repeated here.
+            CaseError::Io { file, .. } => write!(f, "{file}: cannot read the file"),
+            CaseError::Syntax { file, .. } => write!(f, "{file}: syntax error"),
             CaseError::UnknownKey {
                 file,
                 path,
@@ -243,14 +323,86 @@ impl fmt::Display for CaseError {
 
 #[cfg(test)]
 mod tests {
+    use super::{CaseError, Cause};
     use crate::case::Case;
+    use crate::error::error_chain;
+    use std::error::Error as _;
+
+    /// The reader's error behind `e`'s [`Cause`], as type `T`.
+    fn cause<T: std::error::Error + 'static>(e: &CaseError) -> &T {
+        let cause = e.source().expect("a source");
+        let cause = cause.downcast_ref::<Cause>().expect("a Cause");
+        cause
+            .get_ref()
+            .downcast_ref::<T>()
+            .expect("the reader's error")
+    }
+
+    #[test]
+    fn io_error_keeps_the_io_error_as_source() {
+        let d = tempfile::tempdir().unwrap();
+        let path = d.path().join("none.toml");
+        let e = crate::case::read_toml_file(&path, "none.toml").unwrap_err();
+        let io = cause::<std::io::Error>(&e);
+        assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
+        // As the message was when the cause was text in it.
+        let old = format!("none.toml: cannot read the file: {io}");
+        assert_eq!(e.to_string(), "none.toml: cannot read the file");
+        assert_eq!(error_chain(&e), old);
+        assert_eq!(e.message(), old["none.toml: ".len()..]);
+        assert_eq!(error_chain(&crate::Error::Case(e.clone())), old);
+        assert_eq!(e.clone(), e);
+    }
+
+    #[test]
+    fn syntax_error_keeps_the_parsers_error_as_source() {
+        let text = "title = \"a\"\n[bridge\n";
+        let e = Case::from_toml_str(text, "c.toml", ".").unwrap_err();
+        let CaseError::Syntax { .. } = &e else {
+            panic!("{e:?}")
+        };
+        let toml = cause::<toml::de::Error>(&e);
+        let old = format!("c.toml: syntax error: {}", toml.to_string().trim_end());
+        assert_eq!(e.to_string(), "c.toml: syntax error");
+        assert_eq!(error_chain(&e), old);
+        assert!(old.contains("line 2"), "{old}");
+    }
+
+    #[test]
+    fn a_measured_profiles_errors_keep_theirs() {
+        use crate::irregularity::MeasuredError;
+        let d = tempfile::tempdir().unwrap();
+        let e = CaseError::from(MeasuredError::Io {
+            file: "p.csv".into(),
+            source: std::fs::File::open(d.path().join("none")).unwrap_err(),
+        });
+        let io = cause::<std::io::Error>(&e);
+        assert_eq!(
+            error_chain(&e),
+            format!("p.csv: cannot read the file: {io}")
+        );
+        // The file's structure: the measured error itself, its text
+        // without the file label.
+        let e = CaseError::from(MeasuredError::Empty {
+            file: "p.csv".into(),
+        });
+        assert!(matches!(
+            cause::<MeasuredError>(&e),
+            MeasuredError::Empty { .. }
+        ));
+        assert_eq!(
+            error_chain(&e),
+            "p.csv: syntax error: the file is empty: expected a header row `x_m,<path>,...`"
+        );
+    }
 
     #[test]
     fn errors_do_not_echo_huge_lines_or_values() {
         // A 200 kB line was echoed whole by the syntax error.
         let long = "x".repeat(200_000);
         let e = Case::from_toml_str(&format!("title = {long}\n"), "c.toml", ".").unwrap_err();
-        let msg = e.to_string();
+        // Its cause is shortened: the error's message as users read it.
+        let msg = error_chain(&e);
         assert!(msg.len() < 2000, "{} characters", msg.len());
         assert!(msg.contains("c.toml") && msg.contains('…'), "{msg}");
         let e = crate::case::CaseError::invalid("c.toml", "title", &long, "too long");

@@ -6,19 +6,14 @@ use std::path::Path;
 
 /// Parses TOML text into a table, reporting syntax errors against `label`.
 pub(crate) fn parse_toml(text: &str, label: &str) -> Result<toml::Table, CaseError> {
-    text.parse::<toml::Table>().map_err(|e| CaseError::Syntax {
-        file: label.to_string(),
-        message: e.to_string().trim_end().to_string(),
-    })
+    text.parse::<toml::Table>()
+        .map_err(|e| CaseError::syntax(label, e))
 }
 
 /// Reads and parses a TOML file.
 pub fn read_toml_file(path: &Path, label: &str) -> Result<toml::Table, CaseError> {
     let text = crate::table::input::read_input_text(path, crate::table::input::MAX_TOML_BYTES)
-        .map_err(|e| CaseError::Io {
-            file: label.to_string(),
-            message: e.to_string(),
-        })?;
+        .map_err(|e| CaseError::io(label, e))?;
     parse_toml(&text, label)
 }
 
@@ -71,11 +66,11 @@ pub(crate) fn resolve_includes(
         let path = resolve_relative(base_dir, &written);
         let mut vehicle =
             read_toml_file(&path, &path.display().to_string()).map_err(|e| match e {
-                CaseError::Io { message, .. } => CaseError::invalid(
+                CaseError::Io { source, .. } => CaseError::invalid(
                     label,
                     "train.vehicle_file",
                     format!("\"{written}\""),
-                    format!("cannot read the vehicle file {}: {message}", path.display()),
+                    format!("cannot read the vehicle file {}: {source}", path.display()),
                 ),
                 other => other,
             })?;

@@ -44,7 +44,7 @@ pub mod train;
 pub mod validate;
 pub mod vehicle;
 
-pub use error::CaseError;
+pub use error::{CaseError, Cause};
 pub use load::{hash_table, read_toml_file};
 pub use validate::Validator;
 

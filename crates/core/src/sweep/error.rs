@@ -108,8 +108,8 @@ pub struct InvalidPoint {
     pub count: usize,
     /// How many grid points are invalid in all.
     pub invalid_points: usize,
-    /// What the case loader said (part of this error's message, so not
-    /// a separate `source()`).
+    /// What the case loader said, with its cause (part of this error's
+    /// message, so not a separate `source()`).
     pub error: CaseError,
 }
 
@@ -130,7 +130,11 @@ impl InvalidPoint {
         } else {
             String::new()
         };
-        format!("{}: {head}: {}{more}", self.grid, self.error)
+        format!(
+            "{}: {head}: {}{more}",
+            self.grid,
+            crate::error::error_chain(&self.error)
+        )
     }
 }
 
@@ -237,6 +241,24 @@ mod tests {
                 path.parent().unwrap().display()
             )
         );
+    }
+
+    #[test]
+    fn a_grids_syntax_error_keeps_the_parsers_error_as_source() {
+        let text = "[axes\n";
+        let e = crate::sweep::Grid::from_toml_str(text, "g.toml", ".").unwrap_err();
+        let SweepError::Grid(g) = &e else {
+            panic!("{e:?}")
+        };
+        let toml = e
+            .source()
+            .and_then(|s| s.downcast_ref::<crate::case::Cause>())
+            .and_then(|c| c.get_ref().downcast_ref::<toml::de::Error>())
+            .expect("the parser's error");
+        let old = format!("g.toml: syntax error: {}", toml.to_string().trim_end());
+        assert_eq!(g.to_string(), "g.toml: syntax error");
+        assert_eq!(error_chain(&e), old);
+        assert_eq!(error_chain(&crate::Error::Sweep(e)), old);
     }
 
     #[test]

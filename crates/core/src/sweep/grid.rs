@@ -147,10 +147,7 @@ impl Grid {
         let path = path.as_ref();
         let label = path.display().to_string();
         let text = crate::table::input::read_input_text(path, crate::table::input::MAX_TOML_BYTES)
-            .map_err(|e| CaseError::Io {
-                file: label.clone(),
-                message: e.to_string(),
-            })?;
+            .map_err(|e| CaseError::io(&label, e))?;
         // An empty parent (a bare file name) joins to the bare base case name.
         let dir = path.parent().unwrap_or(Path::new(""));
         Self::from_toml_str(&text, &label, dir)
@@ -182,10 +179,7 @@ impl Grid {
     ) -> Result<Grid, SweepError> {
         let tree: toml::Table = text
             .parse()
-            .map_err(|e: toml::de::Error| CaseError::Syntax {
-                file: label.to_string(),
-                message: e.to_string().trim_end().to_string(),
-            })?;
+            .map_err(|e: toml::de::Error| CaseError::syntax(label, e))?;
         FileKind::expect(&tree, FileKind::Grid, label)?;
         let spec: GridSpec = deser::from_value(toml::Value::Table(tree), label, "")?;
         let v = Validator::new(label);
@@ -281,11 +275,11 @@ impl Grid {
             (Some(name), None) => {
                 let path = base_dir.as_ref().join(&name);
                 let base = Case::from_file(&path).map_err(|e| match e {
-                    CaseError::Io { message, .. } => v.error(
+                    CaseError::Io { source, .. } => v.error(
                         "base_case",
                         format!("\"{name}\""),
                         format!(
-                            "cannot read the base case {}: {message} (the path is relative to the grid file)",
+                            "cannot read the base case {}: {source} (the path is relative to the grid file)",
                             path.display()
                         ),
                     ),
