@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 /// The cause of a [`CaseError::Io`] or [`CaseError::Syntax`]: the error of
 /// the reader (an I/O error, the TOML or CSV parser's error) and its text as
-/// the user sees it, each line cut to [`MAX_ECHO_LINE`] characters (a parser
+/// the user sees it, each line cut to `MAX_ECHO_LINE` (300) characters (a parser
 /// quotes the offending line, which may be 200 kB long).
 ///
 /// Its `Display` is that text, the whole of the error's message, so its
