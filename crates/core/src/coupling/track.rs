@@ -171,6 +171,19 @@ pub struct Location {
     pub len_m: f64,
 }
 
+/// The ends of a contact patch, located once for the section components
+/// that share them (`TrackModes::patch_components`).
+struct PatchEnds {
+    lo: f64,
+    hi: f64,
+    /// 1 / (2 half_m).
+    inv: f64,
+    /// Whether any part of the patch is on the bridge.
+    on: bool,
+    at_lo: Option<Location>,
+    at_hi: Option<Location>,
+}
+
 /// Interpolated fields of every mode at one point (per mode: value and
 /// x-derivative).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -526,12 +539,19 @@ impl TrackModes {
     }
 
     /// ψ alone of [`TrackModes::contact`] (same arithmetic, so the same
-    /// values), for the patch ends where ∂ψ/∂x is not needed.
-    fn point_value(&self, beam: usize, x: f64, [ny, nz, arm]: [f64; 3], psi: &mut [f64]) {
+    /// values) at the location `loc` of a patch end (`None`: off the
+    /// bridge), where ∂ψ/∂x is not needed.
+    fn point_value(
+        &self,
+        beam: usize,
+        loc: Option<Location>,
+        [ny, nz, arm]: [f64; 3],
+        psi: &mut [f64],
+    ) {
         let nm = self.n_modes;
         let psi = &mut psi[..nm];
         psi.fill(0.0);
-        let Some(loc) = self.locate(beam, x) else {
+        let Some(loc) = loc else {
             return;
         };
         let t = &self.beams[beam][loc.span];
@@ -703,23 +723,49 @@ impl TrackModes {
     ) -> bool {
         let nm = self.n_modes;
         let (vals, slopes) = parts[..6 * nm].split_at_mut(3 * nm);
+        // The patch ends are located once for the three components.
+        let ends = if half_m > 0.0 {
+            let Some(ends) = self.patch_ends(beam, x, half_m) else {
+                return false;
+            };
+            Some(ends)
+        } else {
+            None
+        };
         let mut on = false;
         for (c, &needed) in need.iter().enumerate() {
             if needed {
                 let mut w = [0.0; 3];
                 w[c] = 1.0;
-                on |= self.patch_weighted(
-                    beam,
-                    x,
-                    half_m,
-                    w,
+                let (psi, dpsi) = (
                     &mut vals[c * nm..(c + 1) * nm],
                     &mut slopes[c * nm..(c + 1) * nm],
-                    work,
                 );
+                on |= match &ends {
+                    Some(ends) => self.patch_at(beam, ends, w, psi, dpsi, work),
+                    None => self.contact_weighted(beam, x, w, psi, dpsi),
+                };
             }
         }
         on
+    }
+
+    /// The ends of a patch of half-length `half_m > 0` centred at `x` on
+    /// `beam`, located; `None` for a beam that does not exist.
+    fn patch_ends(&self, beam: usize, x: f64, half_m: f64) -> Option<PatchEnds> {
+        let spans = self.beams.get(beam)?;
+        let (lo, hi) = (x - half_m, x + half_m);
+        let on = spans
+            .iter()
+            .any(|t| lo < t.x_m[t.x_m.len() - 1] && hi > t.x_m[0]);
+        Some(PatchEnds {
+            lo,
+            hi,
+            inv: 1.0 / (2.0 * half_m),
+            on,
+            at_lo: if on { self.locate(beam, lo) } else { None },
+            at_hi: if on { self.locate(beam, hi) } else { None },
+        })
     }
 
     /// [`TrackModes::contact_patch`] for ψ = w₀ u_y + w₁ u_z + w₂ θ_x.
@@ -737,24 +783,34 @@ impl TrackModes {
         if half_m <= 0.0 {
             return self.contact_weighted(beam, x, point, psi, dpsi);
         }
+        match self.patch_ends(beam, x, half_m) {
+            Some(ends) => self.patch_at(beam, &ends, point, psi, dpsi, work),
+            None => false,
+        }
+    }
+
+    /// The patch average ψ̄ and its slope ([`TrackModes::contact_patch`])
+    /// for ψ = w₀ u_y + w₁ u_z + w₂ θ_x over the located patch `ends`.
+    fn patch_at(
+        &self,
+        beam: usize,
+        ends: &PatchEnds,
+        point: [f64; 3],
+        psi: &mut [f64],
+        dpsi: &mut [f64],
+        work: &mut [f64],
+    ) -> bool {
         let nm = self.n_modes;
-        let (lo, hi) = (x - half_m, x + half_m);
-        let Some(spans) = self.beams.get(beam) else {
-            return false;
-        };
-        let on = spans
-            .iter()
-            .any(|t| lo < t.x_m[t.x_m.len() - 1] && hi > t.x_m[0]);
         let psi = &mut psi[..nm];
         let dpsi = &mut dpsi[..nm];
-        if !on {
+        if !ends.on {
             psi.fill(0.0);
             dpsi.fill(0.0);
             return false;
         }
-        let inv = 1.0 / (2.0 * half_m);
+        let inv = ends.inv;
         let wa = &mut work[..nm];
-        match (self.locate(beam, lo), self.locate(beam, hi)) {
+        match (ends.at_lo, ends.at_hi) {
             (Some(a), Some(b)) if a.span == b.span && a.element == b.element => {
                 // The whole patch on one element: Ψ(hi) − Ψ(lo) is the
                 // integral over the element alone (the integrals up to the
@@ -767,17 +823,17 @@ impl TrackModes {
             _ => {
                 // ψ̄ from the integrals at both ends.
                 psi.fill(0.0);
-                self.integral_to(beam, hi, point, psi);
+                self.integral_to(beam, ends.hi, point, psi);
                 wa.fill(0.0);
-                self.integral_to(beam, lo, point, wa);
+                self.integral_to(beam, ends.lo, point, wa);
                 for (p, a) in psi.iter_mut().zip(wa.iter()) {
                     *p = (*p - a) * inv;
                 }
             }
         }
         // ∂ψ̄/∂x from the point values at both ends.
-        self.point_value(beam, hi, point, dpsi);
-        self.point_value(beam, lo, point, wa);
+        self.point_value(beam, ends.at_hi, point, dpsi);
+        self.point_value(beam, ends.at_lo, point, wa);
         for (d, a) in dpsi.iter_mut().zip(wa.iter()) {
             *d = (*d - a) * inv;
         }

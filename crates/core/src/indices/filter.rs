@@ -16,7 +16,7 @@
 //! the frequency domain on a zero-padded record (an offline filter; the
 //! record's ends are taken as followed and preceded by zeros).
 
-use super::spectrum::{apply_frequency_response, apply_frequency_responses};
+use super::spectrum::{TAIL_E_FOLDS, apply_frequency_response, apply_frequency_responses};
 use super::{IndexError, check_fs, check_positive, check_signal};
 use rustfft::num_complex::Complex;
 use std::f64::consts::PI;
@@ -88,7 +88,7 @@ pub fn low_pass_two(
 
 /// Checks the filter parameters and returns the zero padding: the slowest
 /// pole of a Butterworth of order n decays at ω_c sin(π/2n); pad for
-/// e^{-36} on each side of the two-sided response.
+/// e^{-TAIL_E_FOLDS} on each side of the two-sided response.
 fn low_pass_pad(fs_hz: f64, cutoff_hz: f64, order: u32) -> Result<usize, IndexError> {
     check_fs(fs_hz)?;
     check_positive("cutoff_hz", cutoff_hz)?;
@@ -100,7 +100,7 @@ fn low_pass_pad(fs_hz: f64, cutoff_hz: f64, order: u32) -> Result<usize, IndexEr
         });
     }
     let decay = 2.0 * PI * cutoff_hz * (PI / (2.0 * order as f64)).sin();
-    Ok((2.0 * 36.0 / decay * fs_hz).ceil() as usize)
+    Ok((2.0 * TAIL_E_FOLDS / decay * fs_hz).ceil() as usize)
 }
 
 #[cfg(test)]
@@ -112,6 +112,34 @@ mod tests {
         assert_eq!(bridge_acceleration_cutoff_hz(None, None), 30.0);
         assert_eq!(bridge_acceleration_cutoff_hz(Some(25.0), None), 37.5);
         assert_eq!(bridge_acceleration_cutoff_hz(Some(5.0), Some(42.0)), 42.0);
+    }
+
+    #[test]
+    fn padding_converges() {
+        // Convergence of the zero padding (spectrum::TAIL_E_FOLDS) on a
+        // record that ends in full motion: the default padding (e^{-14} on
+        // each side) against e^{-36} (converged); tolerance 1e-6 of the
+        // peak, 1000 times finer than 0.1 %.
+        let x: Vec<f64> = (0..3000)
+            .map(|i| {
+                let t = i as f64 / 2000.0;
+                0.8 + (2.0 * PI * 13.0 * t).sin() + 0.4 * (2.0 * PI * 70.0 * t + 0.3).cos()
+            })
+            .collect();
+        let (fs, fc, order) = (2000.0, 30.0, DEFAULT_ORDER);
+        let decay = 2.0 * PI * fc * (PI / (2.0 * order as f64)).sin();
+        let long_pad = (2.0 * 36.0 / decay * fs).ceil() as usize;
+        let converged = apply_frequency_response(&x, fs, long_pad, |f| {
+            Complex::new(low_pass_gain(f, fc, order), 0.0)
+        });
+        let y = low_pass(&x, fs, fc, order).unwrap();
+        let peak = converged.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let err = y
+            .iter()
+            .zip(&converged)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-6 * peak, "{err:e} of peak {peak}");
     }
 
     #[test]

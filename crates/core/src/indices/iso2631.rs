@@ -19,7 +19,7 @@
 //! warping) on a zero-padded record, which equals the analogue filter
 //! started from rest at the first sample ([`weighted`]).
 
-use super::spectrum::apply_frequency_response;
+use super::spectrum::{TAIL_E_FOLDS, apply_frequency_response};
 use super::{IndexError, check_fs, check_signal};
 use rustfft::num_complex::Complex;
 use std::f64::consts::{PI, SQRT_2};
@@ -124,9 +124,9 @@ impl Weighting {
     }
 
     /// Zero padding, samples at `fs_hz`, for the impulse response to
-    /// decay by e^{-36}.
+    /// decay by e^{-TAIL_E_FOLDS} (7.9 s at e^{-14}).
     fn pad(self, fs_hz: f64) -> usize {
-        let tail_s = 36.0 / self.slowest_decay_per_s();
+        let tail_s = TAIL_E_FOLDS / self.slowest_decay_per_s();
         (tail_s * fs_hz).ceil() as usize
     }
 }
@@ -134,7 +134,8 @@ impl Weighting {
 /// The frequency-weighted acceleration a_w(t) (m/s²) of `acc_mps2` sampled
 /// at `fs_hz`: the analogue weighting filter started from rest at the first
 /// sample, evaluated exactly at every DFT bin of a record zero-padded long
-/// enough for the impulse response to decay by e^{-36}.
+/// enough for the impulse response to decay by e^{-14}
+/// (`spectrum::TAIL_E_FOLDS`).
 pub fn weighted(
     acc_mps2: &[f64],
     fs_hz: f64,
@@ -320,6 +321,46 @@ mod tests {
         assert!((vibration_total_value([3.0, 4.0, 12.0], COMFORT_K) - 13.0).abs() < 1e-12);
         let h = vibration_total_value([1.0, 0.0, 0.0], [1.4, 1.4, 1.0]);
         assert!((h - 1.4).abs() < 1e-12);
+    }
+
+    /// A record that ends in full motion and off its mean, the worst case
+    /// for the tail that wraps onto the start: the sprung mass still
+    /// oscillating when its record stops, 1.5 s at 2 kHz.
+    fn record_ending_in_motion() -> Vec<f64> {
+        (0..3000)
+            .map(|i| {
+                let t = i as f64 / 2000.0;
+                0.8 + (2.0 * PI * 1.3 * t).sin() + 0.4 * (2.0 * PI * 7.0 * t + 0.3).cos()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn padding_converges() {
+        // Convergence of the zero padding (spectrum::TAIL_E_FOLDS): the
+        // indices of the default padding (e^{-14}) against a padding of
+        // e^{-36} (the impulse response decayed to machine precision, the
+        // converged value); tolerance 1e-6 relative (the summary's
+        // equality criterion, 1000 times finer than 0.1 %).
+        let x = record_ending_in_motion();
+        let fs = 2000.0;
+        for w in [Weighting::Wk, Weighting::Wd] {
+            let max_abs = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            let long_pad = (36.0 / w.slowest_decay_per_s() * fs).ceil() as usize;
+            let converged = apply_frequency_response(&x, fs, long_pad, |f| w.response(f));
+            let reference = from_weighted(&converged, fs, w, max_abs).unwrap();
+            let r = iso2631(&x, fs, w).unwrap();
+            let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+            for (name, a, b) in [
+                ("a_w", r.a_w_mps2, reference.a_w_mps2),
+                ("crest", r.crest_factor, reference.crest_factor),
+                ("VDV", r.vdv_m_per_s1_75, reference.vdv_m_per_s1_75),
+                ("MTVV", r.mtvv_mps2.unwrap(), reference.mtvv_mps2.unwrap()),
+                ("peak", r.peak_weighted_mps2, reference.peak_weighted_mps2),
+            ] {
+                assert!(rel(a, b) < 1e-6, "{w:?} {name}: {a} vs {b}");
+            }
+        }
     }
 
     #[test]

@@ -21,6 +21,18 @@ use std::sync::Arc;
 /// values then carry a relative round-off of about 1e-16 / 1e-4.
 pub(crate) const SHARED_PEAK_RATIO: f64 = 1e-4;
 
+/// e-folds by which the slowest pole of a filter applied in the frequency
+/// domain ([`apply_frequency_response`]) decays within the record's zero
+/// padding. The part of the response beyond the padding wraps onto the
+/// record's start; at e^{-14} ≈ 8·10⁻⁷ of the filter's state at the
+/// record's end it moves the summary of the shipped cases and of the
+/// sprung-mass benchmark by less than 10⁻⁸ relative from a padding of
+/// e^{-36} (machine precision, 2.6 times as long: the ISO 2631-1
+/// weighting's 0.4 Hz high-pass then needed 20 s of padding, now 7.9 s);
+/// `iso2631::tests::padding_converges` and `filter::tests::padding_converges`
+/// bound the difference on a record that ends in full motion.
+pub(crate) const TAIL_E_FOLDS: f64 = 14.0;
+
 /// How many forward plans (distinct lengths) a thread keeps.
 const CACHED_PLANS: usize = 4;
 
@@ -33,6 +45,51 @@ thread_local! {
     /// gives the values a new one would (bit-identical, whatever the
     /// thread).
     static PLANS: RefCell<Vec<Plan>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Largest work array (complex values) a thread keeps between transforms,
+/// 32 MiB; larger ones are freed after use.
+const KEPT_WORK_LEN: usize = 1 << 21;
+
+/// A padded record and rustfft's scratch.
+type Work = (Vec<Complex<f64>>, Vec<Complex<f64>>);
+
+thread_local! {
+    /// This thread's work arrays, kept between transforms: a run filters
+    /// several records of one length, and fresh arrays of a few MB cost
+    /// more in page faults than the transform itself (rustfft's `process`
+    /// allocates its scratch on every call).
+    static WORK: RefCell<Work> = const { RefCell::new((Vec::new(), Vec::new())) };
+}
+
+/// Runs `f` on this thread's work arrays: `len` zeros, and the scratch
+/// for [`transform`].
+fn with_work<R>(len: usize, f: impl FnOnce(&mut [Complex<f64>], &mut Vec<Complex<f64>>) -> R) -> R {
+    WORK.with(|work| {
+        let mut work = work.borrow_mut();
+        let (buf, scratch) = &mut *work;
+        buf.clear();
+        buf.resize(len, Complex::new(0.0, 0.0));
+        let r = f(buf, scratch);
+        if buf.capacity() > KEPT_WORK_LEN {
+            *buf = Vec::new();
+        }
+        if scratch.capacity() > KEPT_WORK_LEN {
+            *scratch = Vec::new();
+        }
+        r
+    })
+}
+
+/// The transform `fft` of `buf` in place, with `scratch` grown to its
+/// need: the values of `fft.process(buf)` (which allocates the same
+/// scratch afresh).
+fn transform(fft: &dyn Fft<f64>, buf: &mut [Complex<f64>], scratch: &mut Vec<Complex<f64>>) {
+    let need = fft.get_inplace_scratch_len();
+    if scratch.len() < need {
+        scratch.resize(need, Complex::new(0.0, 0.0));
+    }
+    fft.process_with_scratch(buf, &mut scratch[..need]);
 }
 
 /// The forward FFT plan of length `len`, from this thread's cache.
@@ -58,11 +115,16 @@ fn forward_plan(len: usize) -> Arc<dyn Fft<f64>> {
 /// conj(F(conj X)). Only the real parts are needed by the callers that
 /// pass `conj_out = false` (the last conjugation only negates the
 /// imaginary parts).
-fn inverse_unscaled(fft: &dyn Fft<f64>, buf: &mut [Complex<f64>], conj_out: bool) {
+fn inverse_unscaled(
+    fft: &dyn Fft<f64>,
+    buf: &mut [Complex<f64>],
+    scratch: &mut Vec<Complex<f64>>,
+    conj_out: bool,
+) {
     for c in buf.iter_mut() {
         *c = c.conj();
     }
-    fft.process(buf);
+    transform(fft, buf, scratch);
     if conj_out {
         for c in buf.iter_mut() {
             *c = c.conj();
@@ -118,11 +180,15 @@ pub fn amplitude_spectrum(x: &[f64], fs_hz: f64) -> Result<AmplitudeSpectrum, In
             amplitude: vec![0.0; n / 2 + 1],
         });
     }
-    let mut buf: Vec<Complex<f64>> = x.iter().map(|&v| Complex::new(v - mean, 0.0)).collect();
-    forward_plan(n).process(&mut buf);
     let half = n / 2;
     let scale = 2.0 / n as f64;
-    let mut amplitude: Vec<f64> = buf[..=half].iter().map(|c| c.norm() * scale).collect();
+    let mut amplitude: Vec<f64> = with_work(n, |buf, scratch| {
+        for (b, &v) in buf.iter_mut().zip(x) {
+            b.re = v - mean;
+        }
+        transform(forward_plan(n).as_ref(), buf, scratch);
+        buf[..=half].iter().map(|c| c.norm() * scale).collect()
+    });
     amplitude[0] = 0.0;
     if n.is_multiple_of(2) {
         amplitude[half] *= 0.5;
@@ -174,27 +240,28 @@ pub(crate) fn apply_frequency_response(
         return vec![0.0; n];
     }
     let len = fast_len(n + pad);
-    let mut buf = vec![Complex::new(0.0, 0.0); len];
-    for (b, &v) in buf.iter_mut().zip(x) {
-        b.re = v;
-    }
-    let fft = forward_plan(len);
-    fft.process(&mut buf);
-    let df = fs_hz / len as f64;
-    let half = len / 2;
-    buf[0] *= h(0.0).re;
-    for k in 1..=half {
-        let hk = h(k as f64 * df);
-        if 2 * k == len {
-            buf[k] *= hk.re;
-        } else {
-            buf[k] *= hk;
-            buf[len - k] *= hk.conj();
+    with_work(len, |buf, scratch| {
+        for (b, &v) in buf.iter_mut().zip(x) {
+            b.re = v;
         }
-    }
-    inverse_unscaled(fft.as_ref(), &mut buf, false);
-    let scale = 1.0 / len as f64;
-    buf[..n].iter().map(|c| c.re * scale).collect()
+        let fft = forward_plan(len);
+        transform(fft.as_ref(), buf, scratch);
+        let df = fs_hz / len as f64;
+        let half = len / 2;
+        buf[0] *= h(0.0).re;
+        for k in 1..=half {
+            let hk = h(k as f64 * df);
+            if 2 * k == len {
+                buf[k] *= hk.re;
+            } else {
+                buf[k] *= hk;
+                buf[len - k] *= hk.conj();
+            }
+        }
+        inverse_unscaled(fft.as_ref(), buf, scratch, false);
+        let scale = 1.0 / len as f64;
+        buf[..n].iter().map(|c| c.re * scale).collect()
+    })
 }
 
 /// [`apply_frequency_response`] of two real records at once, `hx` applied
@@ -233,37 +300,38 @@ pub(crate) fn apply_frequency_responses(
     }
     let n = x.len();
     let len = fast_len(n + pad);
-    let mut buf = vec![Complex::new(0.0, 0.0); len];
-    for ((b, &u), &v) in buf.iter_mut().zip(x).zip(y) {
-        *b = Complex::new(u, v);
-    }
-    let fft = forward_plan(len);
-    fft.process(&mut buf);
-    let df = fs_hz / len as f64;
-    let i = Complex::new(0.0, 1.0);
-    // Bin 0 (and the Nyquist bin): X and Y are the real and imaginary
-    // parts of Z; the real parts of the responses keep the outputs real.
-    buf[0] = Complex::new(hx(0.0).re * buf[0].re, hy(0.0).re * buf[0].im);
-    for k in 1..=len / 2 {
-        let f = k as f64 * df;
-        let (hxk, hyk) = (hx(f), hy(f));
-        let m = len - k;
-        if k == m {
-            buf[k] = Complex::new(hxk.re * buf[k].re, hyk.re * buf[k].im);
-            continue;
+    with_work(len, |buf, scratch| {
+        for ((b, &u), &v) in buf.iter_mut().zip(x).zip(y) {
+            *b = Complex::new(u, v);
         }
-        let (zk, zm) = (buf[k], buf[m].conj());
-        let xk = (zk + zm) * 0.5;
-        let yk = (zk - zm) * Complex::new(0.0, -0.5);
-        buf[k] = hxk * xk + i * (hyk * yk);
-        buf[m] = (hxk * xk).conj() + i * (hyk * yk).conj();
-    }
-    inverse_unscaled(fft.as_ref(), &mut buf, true);
-    let scale = 1.0 / len as f64;
-    (
-        buf[..n].iter().map(|c| c.re * scale).collect(),
-        buf[..n].iter().map(|c| c.im * scale).collect(),
-    )
+        let fft = forward_plan(len);
+        transform(fft.as_ref(), buf, scratch);
+        let df = fs_hz / len as f64;
+        let i = Complex::new(0.0, 1.0);
+        // Bin 0 (and the Nyquist bin): X and Y are the real and imaginary
+        // parts of Z; the real parts of the responses keep the outputs real.
+        buf[0] = Complex::new(hx(0.0).re * buf[0].re, hy(0.0).re * buf[0].im);
+        for k in 1..=len / 2 {
+            let f = k as f64 * df;
+            let (hxk, hyk) = (hx(f), hy(f));
+            let m = len - k;
+            if k == m {
+                buf[k] = Complex::new(hxk.re * buf[k].re, hyk.re * buf[k].im);
+                continue;
+            }
+            let (zk, zm) = (buf[k], buf[m].conj());
+            let xk = (zk + zm) * 0.5;
+            let yk = (zk - zm) * Complex::new(0.0, -0.5);
+            buf[k] = hxk * xk + i * (hyk * yk);
+            buf[m] = (hxk * xk).conj() + i * (hyk * yk).conj();
+        }
+        inverse_unscaled(fft.as_ref(), buf, scratch, true);
+        let scale = 1.0 / len as f64;
+        (
+            buf[..n].iter().map(|c| c.re * scale).collect(),
+            buf[..n].iter().map(|c| c.im * scale).collect(),
+        )
+    })
 }
 
 #[cfg(test)]
