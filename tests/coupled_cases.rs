@@ -10,6 +10,7 @@ use monorail_vbi_core::internals::case::overrides::parse_value;
 use monorail_vbi_core::internals::coupling::Smooth;
 use monorail_vbi_core::internals::indices::IndexKind;
 use monorail_vbi_core::internals::integrate::coupled::{CoupledStepper, CoupledSystem, ModalBlock};
+use monorail_vbi_core::internals::modal::ModeKind;
 use monorail_vbi_core::internals::simulate::prepare::Prepared;
 use monorail_vbi_core::internals::simulate::summary::Summary;
 use monorail_vbi_core::internals::simulate::vehicles;
@@ -234,6 +235,74 @@ fn quasi_static_crossing_equals_the_static_fe_solution() {
             "impact coefficient at {name}: {mu}"
         );
     }
+}
+
+#[test]
+fn a_38_5_m_chongqing_span_runs_to_the_end_and_fails_its_deflection_limit() {
+    // Issue 11: seed 002's 38.5 m span stopped as "diverged" (modal
+    // coordinate beyond 10 m) while the bridge deflected 80 mm: the guard
+    // compared mass-normalised coordinates (m·kg^½) with a bound in metres.
+    // The bound now applies to each mode's physical displacement. One
+    // 38.5 m span of the shipped section, 3 cars, moving forces (a linear
+    // modal system: nothing can diverge).
+    let (l, e, rho) = (38.5, 4.40e10, 2600.0);
+    let mut sets = vec![
+        ("bridge.spans_m", "[38.5]"),
+        ("bridge.approach.spans_per_end", "0"),
+        ("train.cars", "3"),
+        ("solver.fidelity", "\"force\""),
+        ("irregularity", "{kind = \"none\"}"),
+        ("modal.n_modes", "20"),
+        ("solver.approach_m", "0"),
+        ("solver.tail_s", "0"),
+    ];
+    let c = case("chongqing-pc-22m.toml", &sets);
+    // Reference: Euler–Bernoulli simply supported beam, f₁ = π/(2L²)
+    // √(EI/m), the 0.85 × 1.5 m box with its 0.45 × 1.0 m void, the
+    // diaphragms' void fill (3 × 292.5 + 2 × 912.6 kg, the case's comment)
+    // smeared over the span: 2.121 Hz. Tolerance 2 % (shear, rotary
+    // inertia and the solid diaphragm segments, which the closed form
+    // leaves out).
+    let i = (0.85 * 1.5f64.powi(3) - 0.45 * 1.0f64.powi(3)) / 12.0;
+    let m = rho * (0.85 * 1.5 - 0.45 * 1.0) + (3.0 * 292.5 + 2.0 * 912.6) / l;
+    let f_eb = std::f64::consts::PI / (2.0 * l * l) * (e * i / m).sqrt();
+    let p = Prepared::new(&c).unwrap();
+    let j = p
+        .modal
+        .modes
+        .iter()
+        .position(|m| m.class.kind == ModeKind::VerticalBending)
+        .expect("a vertical bending mode");
+    assert_rel(
+        "38.5 m span f1 vs Euler-Bernoulli",
+        p.modal.frequencies_hz[j],
+        f_eb,
+        0.02,
+    );
+    let out = run_case(&c, None).expect("the run ends without divergence");
+    let w = point(&out.summary, 0, "s0-mid").disp_vertical_max_abs_m;
+    // The span is too soft for the train (L/800 = 48 mm, GB 50458): the
+    // run says so as a failed index, not as a divergence.
+    assert!(w > l / 800.0 && w < 0.2, "mid-span deflection {w} m");
+    let deflection = out
+        .summary
+        .indices
+        .iter()
+        .find(|x| x.kind == IndexKind::BridgeVerticalDeflection)
+        .expect("deflection index");
+    assert!(
+        deflection.value > deflection.limit.unwrap(),
+        "{deflection:?}"
+    );
+    // The old guard would have stopped it: the first vertical mode's
+    // coordinate at this deflection is beyond 10.
+    assert!(w / p.modal.peak_amplitudes()[j] > 10.0);
+    // A real excess is still caught, in metres and naming the mode.
+    let bound = format!("{}", 0.5 * w);
+    sets.push(("solver.divergence_bound_m", &bound));
+    let tight = case("chongqing-pc-22m.toml", &sets);
+    let err = run_case(&tight, None).err().expect("diverges").to_string();
+    assert!(err.contains("largest bridge displacement of mode"), "{err}");
 }
 
 #[test]

@@ -268,6 +268,19 @@ impl ModalBasis {
             .map(|i| self.shapes[(i, j)])
             .collect()
     }
+
+    /// Largest |φᵢⱼ| over the full DOFs of each mode j (m or rad per unit
+    /// modal coordinate): a mass-normalised coordinate qⱼ is in m·kg^½, so
+    /// qⱼ times this is the mode's largest physical displacement.
+    pub fn peak_amplitudes(&self) -> Vec<f64> {
+        (0..self.n_modes())
+            .map(|j| {
+                (0..self.shapes.nrows())
+                    .map(|i| self.shapes[(i, j)].abs())
+                    .fold(0.0, f64::max)
+            })
+            .collect()
+    }
 }
 
 /// Solves for the lowest `n` modes (free DOFs), using the dense solver for

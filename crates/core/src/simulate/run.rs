@@ -114,6 +114,7 @@ pub fn base_system<'a>(p: &'a Prepared, modal: &ModalBlock) -> CoupledSystem<'a>
     // Every tyre starts behind the fade-in, so the run starts at rest.
     sys.fade_in_start_m = p.window.position_m[0] + p.train.tyre_extent_m().1;
     sys.divergence_bound = s.divergence_bound_m;
+    sys.modal_peak = p.modal.peak_amplitudes();
     sys.patch_half_m = 0.5 * s.tyre_patch_length_m;
     sys.unilateral = s.tyre_contact == crate::case::solver::TyreContactKind::Unilateral;
     sys.elimination = match s.elimination {

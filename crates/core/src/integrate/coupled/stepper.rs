@@ -249,8 +249,20 @@ impl<'a> CoupledStepper<'a> {
             value: v,
         };
         for (i, &v) in self.q.iter().enumerate() {
-            if !v.is_finite() || v.abs() > bound {
-                return Err(bad("modal displacement", i, v));
+            let peak = self.sys.modal_peak.get(i).copied().unwrap_or(1.0);
+            if !v.is_finite() || (v * peak).abs() > bound {
+                return Err(match self.sys.modal_peak.get(i) {
+                    Some(_) => SimError::Diverged {
+                        t_s: t,
+                        step: n,
+                        what: format!(
+                            "largest bridge displacement of mode {} (m or rad, bound {bound})",
+                            i + 1
+                        ),
+                        value: v * peak,
+                    },
+                    None => bad("modal displacement", i, v),
+                });
             }
         }
         for (i, &v) in self.x.iter().enumerate() {

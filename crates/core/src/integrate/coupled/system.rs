@@ -125,8 +125,16 @@ pub struct CoupledSystem<'a> {
     pub initial_cars: Option<Vec<DVector<f64>>>,
     /// Initial modal displacements (default zero).
     pub initial_q: Option<Vec<f64>>,
-    /// Divergence bound on |q| and |x| (m or rad); beyond it the run fails.
+    /// Divergence bound on the bridge's and the cars' displacements (m or
+    /// rad); beyond it the run fails.
     pub divergence_bound: f64,
+    /// Per mode, the largest physical displacement of its shape per unit
+    /// modal coordinate (m or rad; `ModalBasis::peak_amplitudes`):
+    /// the bound is checked on |qⱼ| times it. Mass-normalised coordinates
+    /// are in m·kg^½, so checking |qⱼ| itself would stop a heavy bridge
+    /// (a 38.5 m span: |q| = 10 at 49 mm) long before anything diverges.
+    /// Empty: the bound applies to |qⱼ| itself.
+    pub modal_peak: Vec<f64>,
     /// When set, the bridge is not integrated: its modal motion is taken
     /// from this history (the *decoupled* model: the cars ride on the beam
     /// motion computed beforehand under moving forces, without feedback).
@@ -201,6 +209,7 @@ impl<'a> CoupledSystem<'a> {
             initial_cars: None,
             initial_q: None,
             divergence_bound: 10.0,
+            modal_peak: Vec::new(),
             prescribed_bridge: None,
             elimination: Elimination::Auto,
             patch_half_m: 0.0,
