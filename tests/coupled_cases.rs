@@ -301,7 +301,7 @@ fn a_38_5_m_chongqing_span_runs_to_the_end_and_fails_its_deflection_limit() {
     let bound = format!("{}", 0.5 * w);
     sets.push(("solver.divergence_bound_m", &bound));
     let tight = case("chongqing-pc-22m.toml", &sets);
-    let err = run_case(&tight, None).err().expect("diverges").to_string();
+    let err = run_case(&tight, None).expect_err("diverges").to_string();
     assert!(err.contains("largest bridge displacement of mode"), "{err}");
 }
 
