@@ -15,13 +15,19 @@ use std::sync::OnceLock;
 use monorail_vbi_core::internals::app::job::{RunOutput, run_case};
 use monorail_vbi_core::internals::app::run_log::RunLogOptions;
 use monorail_vbi_core::internals::case::Case;
+use monorail_vbi_core::internals::case::overrides::parse_value;
 use monorail_vbi_core::internals::indices::limits::IndexKind;
 use monorail_vbi_core::internals::io::foxglove::{FrameTransforms, SceneUpdate};
 use monorail_vbi_verification::{case_path, mcap_samples_dir};
 use serde_json::Value;
 
+/// AAR 6 on all six surfaces of the Chongqing case (the shipped case has it
+/// on the running surfaces only): the guide tyres go tensile, so the run
+/// has a warning and `/log` a message (the Node reader checks the topic).
+const SIX_FACES: &str = "[\"running_left\", \"running_right\", \"guide_left\", \"guide_right\", \"stabilizing_left\", \"stabilizing_right\"]";
+
 /// The run: the Chongqing viaduct, one car at 80 km/h, 40 modes (a short
-/// debug-build run), every recorded sample logged.
+/// debug-build run), AAR 6 on all six faces, every recorded sample logged.
 struct Logged {
     out: RunOutput,
     bytes: Vec<u8>,
@@ -36,6 +42,7 @@ fn logged() -> &'static Logged {
                 ("train.cars", 1.into()),
                 ("train.speed_kmh", 80.0.into()),
                 ("modal.n_modes", 40.into()),
+                ("irregularity.paths", parse_value(SIX_FACES)),
             ])
             .unwrap();
         let path = mcap_samples_dir().join("run-chongqing.mcap");
@@ -184,6 +191,10 @@ fn warnings_are_log_messages_and_indices_are_metadata() {
     let l = logged();
     let msgs = messages(&l.bytes);
     let warnings = &l.out.summary.warnings;
+    assert!(
+        !warnings.is_empty(),
+        "the six-face run should warn (tensile tyres)"
+    );
     let logged: Vec<&str> = msgs
         .get("/log")
         .map(|v| {
@@ -351,4 +362,44 @@ fn shipped_foxglove_layout_names_only_what_the_log_has() {
     }
     // The layout's check can fail: a made-up field is not in the log.
     assert!(!fields["/bridge/0/s1-mid"].contains("uz_m"));
+}
+
+/// A summary-only log of a run without warnings (the shipped Chongqing case,
+/// one car): every chunk holds messages and so has a message index (the
+/// `indices` metadata, written before `/indices`, used to close a chunk of
+/// schema and channel records only; the Node reader refuses such a chunk).
+#[test]
+fn a_summary_log_without_warnings_has_no_chunk_without_messages() {
+    use monorail_vbi_core::internals::app::run_log::LogLevel;
+    let case = Case::from_file(case_path("chongqing-pc-22m.toml"))
+        .unwrap()
+        .with_overrides([
+            ("train.cars", 1.into()),
+            ("train.speed_kmh", 80.0.into()),
+            ("modal.n_modes", 40.into()),
+        ])
+        .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("run.mcap");
+    let opts = RunLogOptions {
+        level: LogLevel::Summary,
+        ..RunLogOptions::default()
+    };
+    let out = run_case(&case, Some((&path, opts))).unwrap();
+    assert!(
+        out.summary.warnings.is_empty(),
+        "{:?}",
+        out.summary.warnings
+    );
+    let bytes = std::fs::read(&path).unwrap();
+    let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+    assert!(!summary.chunk_indexes.is_empty());
+    for ci in &summary.chunk_indexes {
+        assert!(
+            !ci.message_index_offsets.is_empty(),
+            "chunk at {} has no message index",
+            ci.chunk_start_offset
+        );
+    }
+    assert_eq!(messages(&bytes).keys().collect::<Vec<_>>(), ["/indices"]);
 }

@@ -395,8 +395,13 @@ impl RunLog {
         })
     }
 
-    /// Writes the warnings (`/log`), the `indices` metadata and
-    /// `/indices`, and closes the file (atomically renamed into place).
+    /// Writes the warnings (`/log`), `/indices` and the `indices`
+    /// metadata, and closes the file (atomically renamed into place).
+    ///
+    /// The metadata comes after the last message: a metadata record closes
+    /// the open chunk, and written first it closed one holding only the
+    /// schema and channel records of a summary-only log without warnings
+    /// (a chunk without messages, hence without a message index).
     pub fn finish(mut self, summary: &Summary) -> Result<LogSummary, OutputError> {
         let t = self.last_t_ns;
         for w in &summary.warnings {
@@ -411,9 +416,9 @@ impl RunLog {
             self.log.write(&self.warnings, t, &msg)?;
         }
         let rows = index_rows(&summary.indices);
-        self.log
-            .metadata(INDICES_METADATA, &indices_metadata(&rows))?;
+        let metadata = indices_metadata(&rows);
         self.log.write_indices(&self.indices, t, rows)?;
+        self.log.metadata(INDICES_METADATA, &metadata)?;
         self.log.finish()
     }
 }

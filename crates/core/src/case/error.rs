@@ -24,10 +24,12 @@ pub struct Cause {
 }
 
 impl Cause {
-    /// The cause `error`, shown as its message with each line shortened.
+    /// The cause `error`, shown as its message and those of its own causes
+    /// ([`crate::error_chain`]; a `Cause` has no source of its own), each
+    /// line shortened.
     pub fn new(error: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> Self {
         let error: Box<dyn std::error::Error + Send + Sync> = error.into();
-        Self::with_text(error.to_string(), error)
+        Self::with_text(crate::error::error_chain(&*error), error)
     }
 
     /// The cause `error`, shown as `text` (each line shortened) instead of

@@ -40,8 +40,9 @@ pub struct CsvOptions {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum CsvError {
-    /// The file cannot be read.
-    #[error("{source}")]
+    /// The file cannot be read (shown as the operating system's error:
+    /// transparent, so that a chain of causes prints it once).
+    #[error(transparent)]
     Io {
         /// The operating system's error.
         #[from]
@@ -49,9 +50,8 @@ pub enum CsvError {
     },
     /// A row is not valid CSV (bad UTF-8; without
     /// [`CsvOptions::comments`], a row whose number of fields differs from
-    /// the header's); the message is the `csv` crate's, which gives the
-    /// place.
-    #[error("{source}")]
+    /// the header's); its cause, the `csv` crate's error, gives the place.
+    #[error("line {line}: not valid CSV")]
     Syntax {
         /// Line of the row (1-based).
         line: u64,
@@ -330,7 +330,12 @@ mod tests {
         // Without comments, the csv crate counts the fields (its message).
         let e = table("a,b\n1,2\n1,2,3\n", false).unwrap_err();
         assert!(matches!(e, CsvError::Syntax { line: 3, .. }), "{e:?}");
-        assert!(e.to_string().contains("line: 3"), "{e}");
+        // The csv crate's message is the cause, not repeated in Display (a
+        // chain of causes, `crate::error_chain`, prints it once).
+        use std::error::Error as _;
+        assert_eq!(e.to_string(), "line 3: not valid CSV");
+        let cause = e.source().expect("the csv crate's error").to_string();
+        assert!(cause.contains("line: 3"), "{cause}");
         let e = table("a,b\n# c\n1\n", true).unwrap_err();
         assert!(
             matches!(
@@ -346,6 +351,12 @@ mod tests {
         assert_eq!(e.to_string(), "line 3: 1 fields, the header has 2");
         let e =
             NumericCsv::open(Path::new("/nonexistent/r.csv"), CsvOptions::default()).unwrap_err();
-        assert!(matches!(e, CsvError::Io { .. }), "{e:?}");
+        // Transparent: the operating system's message, and no source that
+        // a chain would print a second time.
+        let CsvError::Io { source } = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(e.to_string(), source.to_string());
+        assert!(e.source().is_none());
     }
 }
