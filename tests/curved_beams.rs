@@ -270,6 +270,35 @@ fn the_shipped_curved_case_is_the_straight_24m_viaduct_as_the_radius_grows() {
 }
 
 #[test]
+fn the_curved_case_is_roughened_as_the_straight_one() {
+    // Seed 000's curve-radius study runs on the curved case, its speed and
+    // load studies on the straight one: both must see the same track, seed
+    // 001's reading of AAR 6 (on the running surfaces only, guide and
+    // stabilizing faces smooth; docs/validation.md "Where the AAR profile
+    // acts on Chongqing"). The whole `[irregularity]` tables are compared, so
+    // a change to either case's roughness fails here until the other follows.
+    let read = |rel: &str| -> toml::Table {
+        std::fs::read_to_string(case_path(rel))
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let (straight, curved) = (
+        read("chongqing-pc-22m.toml"),
+        read("chongqing-curved-24m.toml"),
+    );
+    let rough = curved.get("irregularity").expect("a rough curved case");
+    assert_eq!(Some(rough), straight.get("irregularity"));
+    assert_eq!(
+        rough.get("paths"),
+        Some(&toml::Value::Array(vec![
+            "running_left".into(),
+            "running_right".into()
+        ]))
+    );
+}
+
+#[test]
 fn a_car_standing_in_the_curve_conserves_energy() {
     // Conservation law, as for the straight viaduct
     // (coupled_cases::multibody_train_standing_on_the_fe_bridge_conserves_energy):
