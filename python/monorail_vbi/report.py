@@ -22,7 +22,8 @@ A sweep with a ``solver.fidelity`` axis (a fidelity map: ``scripts/reproduce.sh
 fidelity (multibody solid, decoupled dashed, force dotted; one colour per value
 of the other series axis) and gets a table of the error of each cheaper
 fidelity's median against the coupled (``multibody``) one, per point, with the
-largest magnitude over the points.
+largest magnitude over the points. The map of a one-point study (the fidelity
+its only axis) is drawn against the fidelity, its table at that one point.
 
 With ``--update`` the sections of a report already in ``--out`` whose
 studies are not among the results directories are kept, with its notes, so a
@@ -534,6 +535,8 @@ def fidelity_errors(st: Study, reference: str = "multibody") -> Tuple[List[str],
     of the study's other series axis, and the largest magnitude over the
     points (the coupled-against-decoupled map; empty when the study has no
     such axis or no reference runs)."""
+    if not st.fidelity_key and st.x_key == FIDELITY_KEY:
+        return _one_point_fidelity_errors(st, reference)
     if not st.fidelity_key:
         return [], []
     xs = st.xs()
@@ -565,6 +568,24 @@ def fidelity_errors(st: Study, reference: str = "multibody") -> Tuple[List[str],
                 if worst >= 0:
                     rows.append([label] + ([g] if grouped else []) + [f] + cells + [f"{worst:.0%}"])
     return head, rows
+
+
+def _one_point_fidelity_errors(st: Study, reference: str) -> Tuple[List[str], List[List[str]]]:
+    """The map of a one-point study (one of seed 001's roughness kinds): the fidelity is its only
+    axis, so load_study draws it as the x axis; the error of each cheaper fidelity's median at that
+    one point against the reference's, in the table form of the other maps."""
+    ref = st.points.get((reference, ""), {})
+    rows = []
+    for col, label, *_ in INDICES:
+        r = ref.get(col, (math.nan,))[0]
+        for f in st.xs():
+            if f == reference:
+                continue
+            v = st.points.get((f, ""), {}).get(col, (math.nan,))[0]
+            if math.isfinite(v) and math.isfinite(r) and r:
+                e = (v - r) / r
+                rows.append([label, str(f), f"{e:+.0%}", f"{abs(e):.0%}"])
+    return (["index", "fidelity", "the one point", "largest |error|"], rows) if ref else ([], [])
 
 
 def _md_table(head: List[str], rows: List[List[str]]) -> str:
@@ -643,7 +664,7 @@ def build(dirs: List[str], out: str, papers: Optional[str] = None, note: str = "
         cmp_rows = compare(st, pts)
         tr_rows = trends(st, [r for r in rules_all if r["grid"] == st.name])
         desc = _grid_header(papers, st.name) if not st.name.startswith("seed001-irregularity") or st.x_key else ""
-        if not desc and st.fidelity_key and st.name.endswith("-fidelity"):
+        if not desc and FIDELITY_KEY in (st.fidelity_key, st.x_key) and st.name.endswith("-fidelity"):
             base = _grid_header(papers, st.name[: -len("-fidelity")])
             desc = (f"The study {st.name[: -len('-fidelity')]} at solver.fidelity = multibody (the coupled "
                     f"reference), decoupled and force (scripts/reproduce.sh --fidelity). {base}") if base else ""

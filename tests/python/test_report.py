@@ -129,17 +129,23 @@ def test_no_ok_rows_and_a_bad_paper_file_are_exit_2(sweep_dir, tmp_path):
     assert p.returncode == 2 and "short-speeds.paper.csv" in p.stderr and "'n/a'" in p.stderr
 
 
+def sweep_of_short(cli, tmp_path, name, title, axes):
+    """The CLI's sweep of a grid over the short case with these `[axes]` lines, into tmp_path/name."""
+    grid = tmp_path / f"{name}.toml"
+    grid.write_text(f'base_case = "{SHORT_GRID.parent / "short.toml"}"\ntitle = "{title}"\n[axes]\n{axes}')
+    out = tmp_path / name
+    p = subprocess.run([str(cli), "sweep", str(grid), "--out", str(out), "--quiet", "--jobs", "2"],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    return out
+
+
 def test_a_fidelity_map_and_an_update_keep_the_other_studies(cli, first_report, tmp_path):
     # a fidelity axis beside a second series axis (the AAR class here): one line per (class,
     # fidelity), the error table per class against its multibody run; 12 cases of milliseconds
-    grid = tmp_path / "short-speeds-fidelity.toml"
-    grid.write_text(f'base_case = "{SHORT_GRID.parent / "short.toml"}"\ntitle = "fidelity map"\n'
-                    '[axes]\ntrain.speed_kmh = [40, 80]\nirregularity.class = [5, 6]\n'
-                    'solver.fidelity = ["multibody", "decoupled", "force"]\n')
-    fid = tmp_path / "short-speeds-fidelity"
-    p = subprocess.run([str(cli), "sweep", str(grid), "--out", str(fid), "--quiet", "--jobs", "2"],
-                       capture_output=True, text=True)
-    assert p.returncode == 0, p.stderr
+    fid = sweep_of_short(cli, tmp_path, "short-speeds-fidelity", "fidelity map",
+                         "train.speed_kmh = [40, 80]\nirregularity.class = [5, 6]\n"
+                         'solver.fidelity = ["multibody", "decoupled", "force"]\n')
     st = report.load_study(str(fid))
     assert st.x_key == "train.speed_kmh" and st.fidelity_key == "solver.fidelity"
     assert st.series_key == "irregularity.class" and len(st.series()) == 6
@@ -167,3 +173,31 @@ def test_a_fidelity_map_and_an_update_keep_the_other_studies(cli, first_report, 
     md = (out / "comparison.md").read_text()
     assert md.count("#### short-speeds\n") == 1 and md.count("#### short-speeds-fidelity\n") == 1
     assert md.startswith("a reduced test run\n\nsecond\n\n")
+
+
+def test_a_one_point_fidelity_map_has_its_error_table_and_names_its_study(cli, tmp_path):
+    # a study of one point (one of seed 001's roughness kinds): the fidelity is the map's only axis
+    # and so its x axis; the table still gives each cheaper fidelity's error against the multibody
+    # run, and the section says which study it maps (3 cases of milliseconds)
+    papers = tmp_path / "papers"
+    papers.mkdir()
+    (papers / "short-point.toml").write_text("# A one-point test study.\n")
+    fid = sweep_of_short(cli, tmp_path, "short-point-fidelity", "one-point map",
+                         'solver.fidelity = ["multibody", "decoupled", "force"]\n')
+    st = report.load_study(str(fid))
+    assert st.x_key == "solver.fidelity" and st.fidelity_key is None
+    head, rows = report.fidelity_errors(st)
+    assert head == ["index", "fidelity", "the one point", "largest |error|"]
+    defl = {r[1]: r for r in rows if r[0] == "vertical deflection"}
+    assert set(defl) == {"decoupled", "force"}
+    ref = st.points[("multibody", "")]["deflection_vertical_max_m"][0]
+    v = st.points[("force", "")]["deflection_vertical_max_m"][0]
+    assert defl["force"][2] == f"{(v - ref) / ref:+.0%}" and defl["force"][3] == f"{abs(v - ref) / ref:.0%}"
+    # the vehicle indices have no force row (a moving force has no car)
+    assert {r[1] for r in rows if r[0] == "Sperling index, vertical"} == {"decoupled"}
+    out = tmp_path / "report"
+    p = run_module(fid, "--out", out, "--papers", papers)
+    assert p.returncode == 0, p.stderr
+    page = (out / "index.html").read_text()
+    assert "The study short-point at solver.fidelity" in page and "<p class=desc>.</p>" not in page
+    assert "largest |error|" in page
