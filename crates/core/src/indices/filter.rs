@@ -16,7 +16,7 @@
 //! the frequency domain on a zero-padded record (an offline filter; the
 //! record's ends are taken as followed and preceded by zeros).
 
-use super::spectrum::{TAIL_E_FOLDS, apply_frequency_response, apply_frequency_responses};
+use super::spectrum::{TAIL_E_FOLDS, apply_frequency_response};
 use super::{IndexError, check_fs, check_positive, check_signal};
 use rustfft::num_complex::Complex;
 use std::f64::consts::PI;
@@ -58,9 +58,10 @@ pub fn low_pass(x: &[f64], fs_hz: f64, cutoff_hz: f64, order: u32) -> Result<Vec
 }
 
 /// [`low_pass`] of two records sampled at the same rate (a deck point's
-/// vertical and lateral accelerations), in one transform when both are
-/// valid: the values agree with two [`low_pass`] calls to round-off, and
-/// each record's error is its own.
+/// vertical and lateral accelerations): the values of two [`low_pass`]
+/// calls, each record transformed alone (real-input transforms cost what
+/// one shared complex transform of the pair did, and each record keeps
+/// its own relative precision).
 #[allow(clippy::type_complexity)]
 pub fn low_pass_two(
     x: &[f64],
@@ -69,21 +70,10 @@ pub fn low_pass_two(
     cutoff_hz: f64,
     order: u32,
 ) -> (Result<Vec<f64>, IndexError>, Result<Vec<f64>, IndexError>) {
-    let pad = match low_pass_pad(fs_hz, cutoff_hz, order) {
-        Ok(pad) => pad,
-        Err(e) => return (Err(e.clone()), Err(e)),
-    };
-    match (check_signal("history", x, 2), check_signal("history", y, 2)) {
-        (Ok(()), Ok(())) => {
-            let gain = |f: f64| Complex::new(low_pass_gain(f, cutoff_hz, order), 0.0);
-            let (fx, fy) = apply_frequency_responses(x, y, fs_hz, pad, gain, gain);
-            (Ok(fx), Ok(fy))
-        }
-        _ => (
-            low_pass(x, fs_hz, cutoff_hz, order),
-            low_pass(y, fs_hz, cutoff_hz, order),
-        ),
-    }
+    (
+        low_pass(x, fs_hz, cutoff_hz, order),
+        low_pass(y, fs_hz, cutoff_hz, order),
+    )
 }
 
 /// Checks the filter parameters and returns the zero padding: the slowest

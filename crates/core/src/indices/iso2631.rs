@@ -87,28 +87,32 @@ impl Weighting {
 
     /// Complex frequency response H(2πi f) of the weighting (band limiting ×
     /// transition × step), ISO 2631-1 Annex A.
+    ///
+    /// Each factor is a ratio of polynomials of degree ≤ 2 in p = iω, so
+    /// each polynomial is a + b p + c p² = (a − c ω²) + i b ω, and H is one
+    /// complex division of the products: H_h = p² / (p² + √2 ω₁ p + ω₁²),
+    /// H_l = ω₂² / (p² + √2 ω₂ p + ω₂²), H_t and H_s as in the module docs.
+    /// (A run evaluates H at every bin of a transform of a few 10⁵ points.)
     pub fn response(self, f_hz: f64) -> Complex<f64> {
         let p = self.params();
-        let s = Complex::new(0.0, 2.0 * PI * f_hz);
-        let w = |f: f64| 2.0 * PI * f;
-        let one = Complex::new(1.0, 0.0);
         if f_hz == 0.0 {
             return Complex::new(0.0, 0.0); // the high-pass blocks DC
         }
-        let (w1, w2, w3, w4) = (w(p.f1), w(p.f2), w(p.f3), w(p.f4));
-        let hh = one / (one + SQRT_2 * w1 / s + (w1 / s) * (w1 / s));
-        let hl = one / (one + SQRT_2 * s / w2 + (s / w2) * (s / w2));
-        let ht = (one + s / w3) / (one + s / (p.q4 * w4) + (s / w4) * (s / w4));
-        let hs = match p.step {
-            None => one,
-            Some((f5, q5, f6, q6)) => {
-                let (w5, w6) = (w(f5), w(f6));
-                (one + s / (q5 * w5) + (s / w5) * (s / w5))
-                    / (one + s / (q6 * w6) + (s / w6) * (s / w6))
-                    * (w5 / w6).powi(2)
-            }
-        };
-        hh * hl * ht * hs
+        let w = 2.0 * PI * f_hz;
+        let ang = |f: f64| 2.0 * PI * f;
+        // a + b p + c p² at p = iω.
+        let poly = |a: f64, b: f64, c: f64| Complex::new(a - c * w * w, b * w);
+        let (w1, w2, w3, w4) = (ang(p.f1), ang(p.f2), ang(p.f3), ang(p.f4));
+        let mut num = Complex::new(-w * w * w2 * w2, 0.0) * Complex::new(1.0, w / w3);
+        let mut den = poly(w1 * w1, SQRT_2 * w1, 1.0)
+            * poly(w2 * w2, SQRT_2 * w2, 1.0)
+            * poly(1.0, 1.0 / (p.q4 * w4), 1.0 / (w4 * w4));
+        if let Some((f5, q5, f6, q6)) = p.step {
+            let (w5, w6) = (ang(f5), ang(f6));
+            num = num * poly(1.0, 1.0 / (q5 * w5), 1.0 / (w5 * w5)) * (w5 / w6).powi(2);
+            den = den * poly(1.0, 1.0 / (q6 * w6), 1.0 / (w6 * w6));
+        }
+        num / den
     }
 
     /// Weighting factor |H(f)| (the quantity ISO 2631-1 Table 3 tabulates
@@ -304,6 +308,41 @@ pub fn comfort_reaction(a_mps2: f64) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn response_is_the_product_of_the_annex_a_factors() {
+        // The one-division form against the four factors of ISO 2631-1
+        // Annex A written as printed (H_h H_l H_t H_s, p = 2πi f), from
+        // 0.01 Hz to 10 kHz and at negative frequencies (H(−f) = conj H(f)):
+        // agreement to 1e-13 relative (round-off of either form).
+        for w in [Weighting::Wk, Weighting::Wd] {
+            let p = w.params();
+            let om = |f: f64| 2.0 * PI * f;
+            let one = Complex::new(1.0, 0.0);
+            let printed = |f: f64| {
+                let s = Complex::new(0.0, om(f));
+                let (w1, w2, w3, w4) = (om(p.f1), om(p.f2), om(p.f3), om(p.f4));
+                let hh = one / (one + SQRT_2 * w1 / s + (w1 / s) * (w1 / s));
+                let hl = one / (one + SQRT_2 * s / w2 + (s / w2) * (s / w2));
+                let ht = (one + s / w3) / (one + s / (p.q4 * w4) + (s / w4) * (s / w4));
+                let hs = p.step.map_or(one, |(f5, q5, f6, q6)| {
+                    let (w5, w6) = (om(f5), om(f6));
+                    (one + s / (q5 * w5) + (s / w5) * (s / w5))
+                        / (one + s / (q6 * w6) + (s / w6) * (s / w6))
+                        * (w5 / w6).powi(2)
+                });
+                hh * hl * ht * hs
+            };
+            for i in 0..=120 {
+                let f = 0.01 * 10f64.powf(i as f64 / 20.0);
+                for f in [f, -f] {
+                    let (a, b) = (w.response(f), printed(f));
+                    assert!((a - b).norm() <= 1e-13 * b.norm(), "{f} Hz: {a} vs {b}");
+                }
+            }
+            assert_eq!(w.response(0.0), Complex::new(0.0, 0.0));
+        }
+    }
 
     #[test]
     fn running_rms_of_a_burst() {

@@ -3,23 +3,32 @@
 //! frequency-domain application of a filter's frequency response used by
 //! the ISO 2631-1 weightings and the bridge low-pass filter.
 //!
-//! A run filters many records of one length (two per deck point, two per
-//! car), so the forward plans of the last few lengths are kept per thread
-//! (`forward_plan`; a plan's twiddle factors cost as much as a transform),
-//! the inverse transform reuses the forward plan (x = conj(F(conj X)) / N),
-//! and two real records share one complex transform
-//! (`apply_frequency_responses`).
+//! Every record is real. A real record x of even length N is transformed
+//! as the complex record z_n = x_{2n} + i x_{2n+1} of M = N/2 (half the
+//! work and memory of a complex transform of N), whose transform Z gives
+//! the non-negative frequencies of x (the negative ones are their
+//! conjugates) as
+//!
+//! X_k = E_k + W^k O_k, E_k = (Z_k + conj Z_{M−k}) / 2,
+//! O_k = (Z_k − conj Z_{M−k}) / 2i, W = e^{−2πi/N}, k = 0..M (Z_M = Z_0),
+//!
+//! E and O being the transforms of the even and odd samples (the
+//! decimation in time of the radix-2 FFT). The inverse of a Hermitian
+//! spectrum Y runs the same steps backwards: Z'_k = (Y_k + conj Y_{M−k}) +
+//! i (Y_k − conj Y_{M−k}) W^{−k}, then N y_{2n} + i N y_{2n+1} is the
+//! unscaled inverse transform of Z', taken with the forward plan as
+//! conj(F(conj Z')). So one length needs one plan, of M (a plan's twiddle
+//! factors cost as much as a transform), and the table W^k. A run filters
+//! many records of one length (two per deck point, two per car), so the
+//! plans of the last few lengths are kept per thread (`real_plan`), and so
+//! are the work arrays (`with_work`). Records of odd length (the Sperling
+//! spectrum takes a record as it is) get a complex transform of N.
 
 use super::{IndexError, check_fs, check_signal};
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 use std::cell::RefCell;
 use std::sync::Arc;
-
-/// Smallest ratio of the smaller to the larger peak of two records that
-/// share a transform ([`apply_frequency_responses`]): the smaller record's
-/// values then carry a relative round-off of about 1e-16 / 1e-4.
-pub(crate) const SHARED_PEAK_RATIO: f64 = 1e-4;
 
 /// e-folds by which the slowest pole of a filter applied in the frequency
 /// domain ([`apply_frequency_response`]) decays within the record's zero
@@ -33,25 +42,95 @@ pub(crate) const SHARED_PEAK_RATIO: f64 = 1e-4;
 /// bound the difference on a record that ends in full motion.
 pub(crate) const TAIL_E_FOLDS: f64 = 14.0;
 
-/// How many forward plans (distinct lengths) a thread keeps.
+/// How many lengths a thread keeps the plans of.
 const CACHED_PLANS: usize = 4;
 
-/// A forward plan and its length.
-type Plan = (usize, Arc<dyn Fft<f64>>);
+/// The transform of real records of one length N: for even N the forward
+/// complex plan of N/2 and the twiddles W^k = e^{−2πik/N}, k = 0..=N/2;
+/// for odd N the complex plan of N (no twiddles).
+#[derive(Clone)]
+struct RealPlan {
+    len: usize,
+    fft: Arc<dyn Fft<f64>>,
+    twiddles: Arc<[Complex<f64>]>,
+}
 
 thread_local! {
-    /// The forward plans of the last lengths used on this thread, most
-    /// recent last. A plan depends on its length only, so a cached plan
-    /// gives the values a new one would (bit-identical, whatever the
-    /// thread).
-    static PLANS: RefCell<Vec<Plan>> = const { RefCell::new(Vec::new()) };
+    /// The plans of the last lengths used on this thread, most recent
+    /// last. A plan depends on its length only, so a cached plan gives the
+    /// values a new one would (bit-identical, whatever the thread).
+    static PLANS: RefCell<Vec<RealPlan>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The plan of real records of length `len`, from this thread's cache.
+fn real_plan(len: usize) -> RealPlan {
+    PLANS.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        if let Some(i) = cache.iter().position(|p| p.len == len) {
+            let entry = cache.remove(i);
+            cache.push(entry.clone());
+            return entry;
+        }
+        let plan = if len.is_multiple_of(2) {
+            let m = len / 2;
+            RealPlan {
+                len,
+                fft: FftPlanner::new().plan_fft_forward(m),
+                twiddles: twiddles(len).into(),
+            }
+        } else {
+            RealPlan {
+                len,
+                fft: FftPlanner::new().plan_fft_forward(len),
+                twiddles: Arc::from([]),
+            }
+        };
+        if cache.len() >= CACHED_PLANS {
+            cache.remove(0);
+        }
+        cache.push(plan.clone());
+        plan
+    })
+}
+
+/// W^k = e^{−2πik/N} for k = 0..=N/2 (N even). The angles of the first
+/// eighth of the circle (k ≤ N/8) come from `sin_cos` of their own exact
+/// argument (no error growth with k); the rest are their images under the
+/// exact symmetries W^{M−k} = −conj W^k and, for even M = N/2,
+/// W^{M/2−k} = −i conj W^k (a swap and sign changes of the components),
+/// a quarter of the `sin_cos` calls, which were a plan's largest cost.
+fn twiddles(len: usize) -> Vec<Complex<f64>> {
+    let m = len / 2;
+    let mut w = vec![Complex::new(0.0, 0.0); m + 1];
+    let exact = |k: usize| {
+        let (s, c) = (-2.0 * std::f64::consts::PI * k as f64 / len as f64).sin_cos();
+        Complex::new(c, s)
+    };
+    let half = m / 2;
+    if m.is_multiple_of(2) {
+        for (k, v) in w.iter_mut().enumerate().take(half / 2 + 1) {
+            *v = exact(k);
+        }
+        for k in half / 2 + 1..=half {
+            let v = w[half - k];
+            w[k] = Complex::new(-v.im, -v.re);
+        }
+    } else {
+        for (k, v) in w.iter_mut().enumerate().take(half + 1) {
+            *v = exact(k);
+        }
+    }
+    for k in half + 1..=m {
+        w[k] = -w[m - k].conj();
+    }
+    w
 }
 
 /// Largest work array (complex values) a thread keeps between transforms,
 /// 32 MiB; larger ones are freed after use.
 const KEPT_WORK_LEN: usize = 1 << 21;
 
-/// A padded record and rustfft's scratch.
+/// A packed record and rustfft's scratch.
 type Work = (Vec<Complex<f64>>, Vec<Complex<f64>>);
 
 thread_local! {
@@ -92,44 +171,32 @@ fn transform(fft: &dyn Fft<f64>, buf: &mut [Complex<f64>], scratch: &mut Vec<Com
     fft.process_with_scratch(buf, &mut scratch[..need]);
 }
 
-/// The forward FFT plan of length `len`, from this thread's cache.
-fn forward_plan(len: usize) -> Arc<dyn Fft<f64>> {
-    PLANS.with(|plans| {
-        let mut plans = plans.borrow_mut();
-        if let Some(i) = plans.iter().position(|(l, _)| *l == len) {
-            let entry = plans.remove(i);
-            let plan = Arc::clone(&entry.1);
-            plans.push(entry);
-            return plan;
-        }
-        let plan = FftPlanner::new().plan_fft_forward(len);
-        if plans.len() >= CACHED_PLANS {
-            plans.remove(0);
-        }
-        plans.push((len, Arc::clone(&plan)));
-        plan
-    })
+/// Packs the real record `x` into `z` (z_n = x_{2n} + i x_{2n+1}; the rest
+/// of `z` stays zero: the zero padding) and transforms it.
+fn forward_packed(
+    plan: &RealPlan,
+    x: &[f64],
+    z: &mut [Complex<f64>],
+    scratch: &mut Vec<Complex<f64>>,
+) {
+    for (c, pair) in z.iter_mut().zip(x.chunks(2)) {
+        *c = Complex::new(pair[0], pair.get(1).copied().unwrap_or(0.0));
+    }
+    transform(plan.fft.as_ref(), z, scratch);
 }
 
-/// N times the inverse DFT of `buf` in place with the forward plan `fft`:
-/// conj(F(conj X)). Only the real parts are needed by the callers that
-/// pass `conj_out = false` (the last conjugation only negates the
-/// imaginary parts).
-fn inverse_unscaled(
-    fft: &dyn Fft<f64>,
-    buf: &mut [Complex<f64>],
-    scratch: &mut Vec<Complex<f64>>,
-    conj_out: bool,
-) {
-    for c in buf.iter_mut() {
-        *c = c.conj();
-    }
-    transform(fft, buf, scratch);
-    if conj_out {
-        for c in buf.iter_mut() {
-            *c = c.conj();
-        }
-    }
+/// X_k and X_{M−k} of the real record from its packed transform's Z_k and
+/// Z_{M−k} (module docs), 0 < k < M.
+fn unpack(
+    z_k: Complex<f64>,
+    z_j: Complex<f64>,
+    w_k: Complex<f64>,
+    w_j: Complex<f64>,
+) -> [Complex<f64>; 2] {
+    let half_i = Complex::new(0.0, -0.5);
+    let (e_k, o_k) = ((z_k + z_j.conj()) * 0.5, (z_k - z_j.conj()) * half_i);
+    let (e_j, o_j) = ((z_j + z_k.conj()) * 0.5, (z_j - z_k.conj()) * half_i);
+    [e_k + w_k * o_k, e_j + w_j * o_j]
 }
 
 /// Single-sided amplitude spectrum of a real record: `amplitude[k]` is the
@@ -182,13 +249,31 @@ pub fn amplitude_spectrum(x: &[f64], fs_hz: f64) -> Result<AmplitudeSpectrum, In
     }
     let half = n / 2;
     let scale = 2.0 / n as f64;
-    let mut amplitude: Vec<f64> = with_work(n, |buf, scratch| {
-        for (b, &v) in buf.iter_mut().zip(x) {
-            b.re = v - mean;
-        }
-        transform(forward_plan(n).as_ref(), buf, scratch);
-        buf[..=half].iter().map(|c| c.norm() * scale).collect()
-    });
+    let plan = real_plan(n);
+    let centred: Vec<f64> = x.iter().map(|&v| v - mean).collect();
+    let mut amplitude: Vec<f64> = if n.is_multiple_of(2) {
+        with_work(half, |z, scratch| {
+            forward_packed(&plan, &centred, z, scratch);
+            let w = &plan.twiddles;
+            let mut a = vec![0.0; half + 1];
+            a[half] = (z[0].re - z[0].im).abs() * scale;
+            for k in 1..=half / 2 {
+                let j = half - k;
+                let [x_k, x_j] = unpack(z[k], z[j], w[k], w[j]);
+                a[k] = x_k.norm() * scale;
+                a[j] = x_j.norm() * scale;
+            }
+            a
+        })
+    } else {
+        with_work(n, |buf, scratch| {
+            for (b, &v) in buf.iter_mut().zip(&centred) {
+                b.re = v;
+            }
+            transform(plan.fft.as_ref(), buf, scratch);
+            buf[..=half].iter().map(|c| c.norm() * scale).collect()
+        })
+    };
     amplitude[0] = 0.0;
     if n.is_multiple_of(2) {
         amplitude[half] *= 0.5;
@@ -197,6 +282,76 @@ pub fn amplitude_spectrum(x: &[f64], fs_hz: f64) -> Result<AmplitudeSpectrum, In
         df_hz: fs_hz / n as f64,
         amplitude,
     })
+}
+
+/// [`amplitude_spectrum`] of the bins at or below `f_max_hz` only (bins
+/// k with k·df ≤ f_max, as [`AmplitudeSpectrum::bins`] gives their
+/// frequencies), the Sperling index's band. When those bins are few
+/// against the record's length (at most 4 log₂ N of them: a short band
+/// of a finely sampled record) they are summed directly,
+/// X_k = Σ_n x_n e^{-2πi kn/N} over a table of the N roots of unity
+/// (exact angles 2π m/N, m = kn mod N), which costs K·N operations
+/// against a transform of N and its plan (a Bluestein one when N has a
+/// large prime factor); otherwise the transform is taken and cut. The two
+/// agree to round-off (`tests::a_short_band_equals_the_cut_transform`).
+pub fn amplitude_spectrum_up_to(
+    x: &[f64],
+    fs_hz: f64,
+    f_max_hz: f64,
+) -> Result<AmplitudeSpectrum, IndexError> {
+    check_fs(fs_hz)?;
+    check_signal("signal", x, 2)?;
+    let n = x.len();
+    let half = n / 2;
+    let df_hz = fs_hz / n as f64;
+    let bins = (0..=half)
+        .take_while(|&k| k as f64 * df_hz <= f_max_hz)
+        .count();
+    let direct = (bins as f64) <= 4.0 * (n as f64).log2();
+    if !direct {
+        let mut spec = amplitude_spectrum(x, fs_hz)?;
+        spec.amplitude.truncate(bins);
+        return Ok(spec);
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let mut amplitude = vec![0.0; bins];
+    if x.iter().all(|&v| v - mean == 0.0) {
+        return Ok(AmplitudeSpectrum { df_hz, amplitude });
+    }
+    let centred: Vec<f64> = x.iter().map(|&v| v - mean).collect();
+    // e^{-2πi m/N}, m = 0..N: every angle the sums use, each from its own
+    // exact argument (no recurrence, no error growth along the record) up
+    // to N/2, the rest their conjugates (e^{-2πi (N−m)/N} = conj e^{-2πi m/N}).
+    let mut roots: Vec<(f64, f64)> = (0..=half)
+        .map(|m| {
+            let (s, c) = (-2.0 * std::f64::consts::PI * m as f64 / n as f64).sin_cos();
+            (c, s)
+        })
+        .collect();
+    for m in half + 1..n {
+        let (c, s) = roots[n - m];
+        roots.push((c, -s));
+    }
+    let scale = 2.0 / n as f64;
+    // Bin 0 is the mean, removed: it stays zero.
+    for (k, a) in amplitude.iter_mut().enumerate().skip(1) {
+        let (mut re, mut im) = (0.0, 0.0);
+        let mut m = 0;
+        for &v in &centred {
+            let (c, s) = roots[m];
+            re += v * c;
+            im += v * s;
+            m += k;
+            if m >= n {
+                m -= n;
+            }
+        }
+        *a = re.hypot(im) * scale;
+        if 2 * k == n {
+            *a *= 0.5;
+        }
+    }
+    Ok(AmplitudeSpectrum { df_hz, amplitude })
 }
 
 /// Smallest length >= `n` whose prime factors are 2, 3 and 5 (fast FFT
@@ -217,6 +372,13 @@ pub(crate) fn fast_len(n: usize) -> usize {
     }
 }
 
+/// Smallest even length >= `n` whose prime factors are 2, 3 and 5: a real
+/// transform of even length is a complex one of half the length (an odd
+/// one is a complex one of its full length).
+pub(crate) fn fast_even_len(n: usize) -> usize {
+    2 * fast_len(n.div_ceil(2))
+}
+
 /// Applies the frequency response `h(f_hz)` of a real linear filter to `x`
 /// in the frequency domain, on a record zero-padded by at least `pad`
 /// samples, and returns the first `x.len()` output samples.
@@ -224,9 +386,11 @@ pub(crate) fn fast_len(n: usize) -> usize {
 /// With a causal `h` this is the response of the analogue filter started
 /// from rest at the first sample, exact at every DFT bin (no bilinear
 /// frequency warping), as long as the impulse response has decayed within
-/// the padding (otherwise its tail wraps onto the start). Negative
-/// frequencies use h(−f) = conj h(f); at the Nyquist bin the real part of
-/// h is used so that the output stays real.
+/// the padding (otherwise its tail wraps onto the start). The transform
+/// keeps the non-negative frequencies only (the negative ones are their
+/// conjugates for a real record, and stay so with h(−f) = conj h(f)); at
+/// bin 0 and the Nyquist bin the real part of h is used so that the output
+/// stays real.
 pub(crate) fn apply_frequency_response(
     x: &[f64],
     fs_hz: f64,
@@ -239,98 +403,42 @@ pub(crate) fn apply_frequency_response(
         // without lateral DOFs): no transform needed.
         return vec![0.0; n];
     }
-    let len = fast_len(n + pad);
-    with_work(len, |buf, scratch| {
-        for (b, &v) in buf.iter_mut().zip(x) {
-            b.re = v;
-        }
-        let fft = forward_plan(len);
-        transform(fft.as_ref(), buf, scratch);
-        let df = fs_hz / len as f64;
-        let half = len / 2;
-        buf[0] *= h(0.0).re;
-        for k in 1..=half {
-            let hk = h(k as f64 * df);
-            if 2 * k == len {
-                buf[k] *= hk.re;
-            } else {
-                buf[k] *= hk;
-                buf[len - k] *= hk.conj();
-            }
-        }
-        inverse_unscaled(fft.as_ref(), buf, scratch, false);
-        let scale = 1.0 / len as f64;
-        buf[..n].iter().map(|c| c.re * scale).collect()
-    })
-}
-
-/// [`apply_frequency_response`] of two real records at once, `hx` applied
-/// to `x` and `hy` to `y`, in one complex transform of z = x + i y (half
-/// the work of two calls; the values agree with two calls to round-off).
-/// The spectra separate as X_k = (Z_k + conj Z_{N−k}) / 2 and
-/// Y_k = (Z_k − conj Z_{N−k}) / 2i; the filtered spectra recombine as
-/// W = H_x X + i H_y Y, whose inverse has the filtered x as real and the
-/// filtered y as imaginary part (both filters real).
-///
-/// Records of different lengths are filtered one at a time (the transform
-/// length, and with it the discretisation of a response that is not band
-/// limited, depends on the record's length). The shared transform's
-/// round-off is relative to the larger record, so records whose peaks
-/// differ by more than [`SHARED_PEAK_RATIO`] (an all-zero lateral record,
-/// noise beside a signal) are filtered one at a time too: each output then
-/// keeps its own relative precision (an all-zero record stays exactly
-/// zero, without a transform).
-pub(crate) fn apply_frequency_responses(
-    x: &[f64],
-    y: &[f64],
-    fs_hz: f64,
-    pad: usize,
-    hx: impl Fn(f64) -> Complex<f64>,
-    hy: impl Fn(f64) -> Complex<f64>,
-) -> (Vec<f64>, Vec<f64>) {
-    let peak = |r: &[f64]| r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let (px, py) = (peak(x), peak(y));
-    let shared =
-        x.len() == y.len() && px > 0.0 && py > 0.0 && px.min(py) >= SHARED_PEAK_RATIO * px.max(py);
-    if !shared {
-        return (
-            apply_frequency_response(x, fs_hz, pad, hx),
-            apply_frequency_response(y, fs_hz, pad, hy),
-        );
-    }
-    let n = x.len();
-    let len = fast_len(n + pad);
-    with_work(len, |buf, scratch| {
-        for ((b, &u), &v) in buf.iter_mut().zip(x).zip(y) {
-            *b = Complex::new(u, v);
-        }
-        let fft = forward_plan(len);
-        transform(fft.as_ref(), buf, scratch);
+    let len = fast_even_len(n + pad);
+    let m = len / 2;
+    let plan = real_plan(len);
+    with_work(m, |z, scratch| {
+        forward_packed(&plan, x, z, scratch);
+        let w = &plan.twiddles;
         let df = fs_hz / len as f64;
         let i = Complex::new(0.0, 1.0);
-        // Bin 0 (and the Nyquist bin): X and Y are the real and imaginary
-        // parts of Z; the real parts of the responses keep the outputs real.
-        buf[0] = Complex::new(hx(0.0).re * buf[0].re, hy(0.0).re * buf[0].im);
-        for k in 1..=len / 2 {
-            let f = k as f64 * df;
-            let (hxk, hyk) = (hx(f), hy(f));
-            let m = len - k;
-            if k == m {
-                buf[k] = Complex::new(hxk.re * buf[k].re, hyk.re * buf[k].im);
-                continue;
-            }
-            let (zk, zm) = (buf[k], buf[m].conj());
-            let xk = (zk + zm) * 0.5;
-            let yk = (zk - zm) * Complex::new(0.0, -0.5);
-            buf[k] = hxk * xk + i * (hyk * yk);
-            buf[m] = (hxk * xk).conj() + i * (hyk * yk).conj();
+        // Bins 0 and N/2 (both from Z_0, real): the real parts of h keep
+        // the output real. Z'_0 = (Y_0 + Y_M) + i (Y_0 − Y_M).
+        let y_0 = (z[0].re + z[0].im) * h(0.0).re;
+        let y_m = (z[0].re - z[0].im) * h(m as f64 * df).re;
+        z[0] = Complex::new(y_0 + y_m, y_0 - y_m);
+        // Bins k and M − k together: both Z values are read before either
+        // is overwritten (k = M/2 pairs with itself).
+        for k in 1..=m / 2 {
+            let j = m - k;
+            let [x_k, x_j] = unpack(z[k], z[j], w[k], w[j]);
+            let (y_k, y_j) = (x_k * h(k as f64 * df), x_j * h(j as f64 * df));
+            z[k] = (y_k + y_j.conj()) + i * (y_k - y_j.conj()) * w[k].conj();
+            z[j] = (y_j + y_k.conj()) + i * (y_j - y_k.conj()) * w[j].conj();
         }
-        inverse_unscaled(fft.as_ref(), buf, scratch, true);
+        // The unscaled inverse conj(F(conj Z')): its real parts are
+        // N y_{2n}, its imaginary parts N y_{2n+1}.
+        for c in z.iter_mut() {
+            *c = c.conj();
+        }
+        transform(plan.fft.as_ref(), z, scratch);
         let scale = 1.0 / len as f64;
-        (
-            buf[..n].iter().map(|c| c.re * scale).collect(),
-            buf[..n].iter().map(|c| c.im * scale).collect(),
-        )
+        let mut out = Vec::with_capacity(n);
+        for c in z.iter().take(n.div_ceil(2)) {
+            out.push(c.re * scale);
+            out.push(-c.im * scale);
+        }
+        out.truncate(n);
+        out
     })
 }
 
@@ -388,44 +496,94 @@ mod tests {
         assert!(err < 1e-12, "{err}");
     }
 
+    /// The filtered record by a direct DFT of the padded record (O(N²),
+    /// every bin, negative frequencies from h(−f) = conj h(f)): the
+    /// independent reference of the real-input transforms.
+    fn direct_filter(x: &[f64], fs: f64, len: usize, h: impl Fn(f64) -> Complex<f64>) -> Vec<f64> {
+        let w = |k: usize, n: usize| -2.0 * PI * ((k * n) % len) as f64 / len as f64;
+        let spectrum: Vec<Complex<f64>> = (0..len)
+            .map(|k| {
+                let xk: Complex<f64> = x
+                    .iter()
+                    .enumerate()
+                    .map(|(n, &v)| Complex::from_polar(v, w(k, n)))
+                    .sum();
+                let f = if 2 * k <= len { k } else { len - k } as f64 * fs / len as f64;
+                let hk = if k == 0 || 2 * k == len {
+                    Complex::new(h(f).re, 0.0)
+                } else if 2 * k < len {
+                    h(f)
+                } else {
+                    h(f).conj()
+                };
+                hk * xk
+            })
+            .collect();
+        (0..x.len())
+            .map(|n| {
+                spectrum
+                    .iter()
+                    .enumerate()
+                    .map(|(k, c)| (c * Complex::from_polar(1.0, -w(k, n))).re)
+                    .sum::<f64>()
+                    / len as f64
+            })
+            .collect()
+    }
+
     #[test]
-    fn a_pair_filters_like_two_single_records() {
-        // Two records, two complex (causal, first-order low-pass)
-        // responses: the shared transform against one transform per
-        // record; agreement to round-off (1e-13 of the largest value).
-        let x: Vec<f64> = (0..300).map(|i| ((i * 37) % 11) as f64 - 5.0).collect();
-        let y: Vec<f64> = (0..300).map(|i| (0.3 * i as f64).sin() + 0.5).collect();
-        let h1 = |f: f64| Complex::new(1.0, 0.0) / Complex::new(1.0, f / 3.0);
-        let h2 = |f: f64| Complex::new(1.0, 0.0) / Complex::new(1.0, f / 7.0);
-        let (px, py) = apply_frequency_responses(&x, &y, 50.0, 100, h1, h2);
-        let sx = apply_frequency_response(&x, 50.0, 100, h1);
-        let sy = apply_frequency_response(&y, 50.0, 100, h2);
-        assert_eq!((px.len(), py.len()), (300, 300));
-        // Records of different lengths: one at a time, the single values.
-        let (_, short) = apply_frequency_responses(&x, &y[..257], 50.0, 100, h1, h2);
-        assert_eq!(short, apply_frequency_response(&y[..257], 50.0, 100, h2));
-        for (a, b) in [(&px, &sx), (&py, &sy)] {
-            let scale = b.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-            let err = a
+    fn real_transforms_filter_as_a_direct_dft() {
+        // A complex (causal, second-order) response on an even and an odd
+        // record length, each padded to an even 5-smooth length: the
+        // real-input transforms against the direct DFT, to 1e-12 of the
+        // peak (round-off of sums over 400 terms).
+        let h = |f: f64| Complex::new(1.0, 0.0) / Complex::new(1.0 - (f / 9.0).powi(2), f / 6.0);
+        for n in [300, 257] {
+            let x: Vec<f64> = (0..n)
+                .map(|i| ((i * 37) % 11) as f64 - 5.0 + (0.3 * i as f64).sin())
+                .collect();
+            let y = apply_frequency_response(&x, 50.0, 100, h);
+            let len = fast_even_len(n + 100);
+            let reference = direct_filter(&x, 50.0, len, h);
+            let peak = reference.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            let err = y
                 .iter()
-                .zip(b)
-                .map(|(u, v)| (u - v).abs())
+                .zip(&reference)
+                .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max);
-            assert!(err < 1e-13 * scale, "{err} of {scale}");
+            assert_eq!(y.len(), n);
+            assert!(err < 1e-12 * peak, "n = {n}: {err:e} of {peak}");
         }
     }
 
     #[test]
-    fn a_zero_or_tiny_record_beside_a_signal_keeps_its_own_precision() {
-        // An all-zero record stays exactly zero, and a record 1e-9 of the
-        // other's size is filtered alone (bit-identical to a single call).
-        let x: Vec<f64> = (0..300).map(|i| ((i * 37) % 11) as f64 - 5.0).collect();
-        let tiny: Vec<f64> = x.iter().map(|v| 1e-9 * v.sin()).collect();
+    fn fast_even_len_is_even_5_smooth_and_minimal() {
+        assert_eq!(fast_even_len(7), 8);
+        assert_eq!(fast_even_len(1001), 1024);
+        // 225 = 3² 5² is 5-smooth but odd: 2 · 120 = 240 is the next even one.
+        assert_eq!(fast_even_len(225), 240);
+        assert_eq!(fast_even_len(1), 2);
+    }
+
+    #[test]
+    fn odd_record_spectrum_has_its_amplitude_in_one_bin() {
+        // The odd-length real transform: 999 samples, a bin-centred tone.
+        let (fs, n) = (100.0, 999);
+        let x: Vec<f64> = (0..n)
+            .map(|i| 1.0 + 0.4 * (2.0 * PI * 30.0 * (fs / n as f64) * i as f64 / fs).cos())
+            .collect();
+        let s = amplitude_spectrum(&x, fs).unwrap();
+        assert_eq!(s.amplitude.len(), n / 2 + 1);
+        assert!((s.amplitude[30] - 0.4).abs() < 1e-12);
+        let rest: f64 = s.amplitude.iter().sum::<f64>() - s.amplitude[30];
+        assert!(rest < 1e-10, "leakage {rest}");
+    }
+
+    #[test]
+    fn a_zero_record_is_exactly_zero() {
         let h = |f: f64| Complex::new(1.0, 0.0) / Complex::new(1.0, f / 3.0);
-        let (_, zero) = apply_frequency_responses(&x, &[0.0; 300], 50.0, 100, h, h);
-        assert!(zero.iter().all(|&v| v == 0.0));
-        let (_, t) = apply_frequency_responses(&x, &tiny, 50.0, 100, h, h);
-        assert_eq!(t, apply_frequency_response(&tiny, 50.0, 100, h));
+        let y = apply_frequency_response(&[0.0; 300], 50.0, 100, h);
+        assert!(y.iter().all(|&v| v == 0.0));
     }
 
     #[test]
@@ -434,14 +592,69 @@ mod tests {
         // values are bit-identical to a freshly planned transform.
         let x: Vec<f64> = (0..120).map(|i| (0.7 * i as f64).cos()).collect();
         let fresh = |n: usize| {
-            let mut b: Vec<Complex<f64>> = x[..n].iter().map(|&v| Complex::new(v, 0.0)).collect();
-            FftPlanner::new().plan_fft_forward(n).process(&mut b);
+            let m = if n % 2 == 0 { n / 2 } else { n };
+            let mut b: Vec<Complex<f64>> = x[..m].iter().map(|&v| Complex::new(v, 0.0)).collect();
+            FftPlanner::new().plan_fft_forward(m).process(&mut b);
             b
         };
         for n in [120, 100, 90, 81, 64, 120] {
-            let mut b: Vec<Complex<f64>> = x[..n].iter().map(|&v| Complex::new(v, 0.0)).collect();
-            forward_plan(n).process(&mut b);
+            let plan = real_plan(n);
+            let m = if n % 2 == 0 { n / 2 } else { n };
+            let mut b: Vec<Complex<f64>> = x[..m].iter().map(|&v| Complex::new(v, 0.0)).collect();
+            plan.fft.process(&mut b);
             assert_eq!(b, fresh(n));
+            assert_eq!(plan.twiddles.len(), if n % 2 == 0 { n / 2 + 1 } else { 0 });
+        }
+    }
+
+    #[test]
+    fn a_short_band_equals_the_cut_transform() {
+        // The directly summed bins (few bins, long record) and the cut
+        // transform (a band too wide for the direct sum) against the full
+        // transform, on an odd (prime) and an even length, to 1e-12 of the
+        // largest amplitude.
+        for (n, f_max, direct) in [(2003, 10.0, true), (2000, 10.0, true), (2000, 400.0, false)] {
+            let fs = 1000.0;
+            let x: Vec<f64> = (0..n)
+                .map(|i| {
+                    let t = i as f64 / fs;
+                    0.3 + (2.0 * PI * 3.3 * t).sin() + 0.2 * ((i * 37) % 11) as f64
+                })
+                .collect();
+            let full = amplitude_spectrum(&x, fs).unwrap();
+            let band = amplitude_spectrum_up_to(&x, fs, f_max).unwrap();
+            let bins = full.bins().filter(|&(f, _)| f <= f_max).count();
+            assert_eq!(band.amplitude.len(), bins);
+            assert_eq!(band.df_hz, full.df_hz);
+            assert_eq!(direct, (bins as f64) <= 4.0 * (n as f64).log2());
+            let peak = full.amplitude.iter().fold(0.0_f64, |m, &v| m.max(v));
+            for (a, b) in band.amplitude.iter().zip(&full.amplitude) {
+                assert!((a - b).abs() < 1e-12 * peak, "n = {n}: {a} vs {b}");
+            }
+        }
+        // The Nyquist bin inside the band is not doubled.
+        let alt: Vec<f64> = (0..64)
+            .map(|i| if i % 2 == 0 { 1.0 } else { -1.0 })
+            .collect();
+        let band = amplitude_spectrum_up_to(&alt, 2.0, 1.0).unwrap();
+        assert!((band.amplitude[32] - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn twiddles_by_symmetry_are_the_exact_roots() {
+        // Every W^k from the symmetries against sin_cos of its own angle,
+        // to 1e-15 (a few ulp: the rounding of the angles themselves, up to
+        // π), for lengths with M even, odd and small.
+        for len in [2, 4, 6, 10, 12, 250, 256, 1000, 4374] {
+            let w = twiddles(len);
+            assert_eq!(w.len(), len / 2 + 1);
+            for (k, v) in w.iter().enumerate() {
+                let (s, c) = (-2.0 * PI * k as f64 / len as f64).sin_cos();
+                assert!(
+                    (v.re - c).abs() < 1e-15 && (v.im - s).abs() < 1e-15,
+                    "{len} {k}"
+                );
+            }
         }
     }
 

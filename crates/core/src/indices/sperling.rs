@@ -30,7 +30,7 @@
 //! component, A_k at f_k = k/T, summed for 0.5 Hz < f_k ≤ `f_max_hz`
 //! (default 40 Hz). With segments, the index is the largest segment value.
 
-use super::spectrum::amplitude_spectrum;
+use super::spectrum::amplitude_spectrum_up_to;
 use super::{Direction, IndexError, check_fs, check_positive, check_signal};
 
 /// Sperling's constant for A in cm/s² (seed 001 eq 9).
@@ -183,7 +183,8 @@ pub fn sperling_with(
     let mut best = (f64::NEG_INFINITY, 0.0);
     let mut df_hz = 0.0;
     for seg in acc_mps2.chunks_exact(seg_len) {
-        let spec = amplitude_spectrum(seg, fs_hz)?;
+        // Only the bins up to f_max enter the sum.
+        let spec = amplitude_spectrum_up_to(seg, fs_hz, f_max)?;
         df_hz = spec.df_hz;
         let mut sum = 0.0;
         let mut peak = (0.0, 0.0);

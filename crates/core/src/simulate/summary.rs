@@ -399,7 +399,7 @@ pub fn summarize(p: &Prepared, r: &RunResult) -> Summary {
         None,
     )
     .min(0.45 * fs);
-    // A point's vertical and lateral accelerations share one transform.
+    // A point's vertical and lateral accelerations, each low-passed alone.
     let filtered = |x: &[f64], y: &[f64]| {
         let (fx, fy) =
             indices::filter::low_pass_two(x, y, fs, cutoff, indices::filter::DEFAULT_ORDER);
