@@ -33,18 +33,25 @@ struct Logged {
     bytes: Vec<u8>,
 }
 
+/// The shipped Chongqing case with one car at 80 km/h on 40 modes, and
+/// `extra` overrides.
+fn short_chongqing(extra: Vec<(&str, toml::Value)>) -> Case {
+    let mut sets = vec![
+        ("train.cars", 1.into()),
+        ("train.speed_kmh", 80.0.into()),
+        ("modal.n_modes", 40.into()),
+    ];
+    sets.extend(extra);
+    Case::from_file(case_path("chongqing-pc-22m.toml"))
+        .unwrap()
+        .with_overrides(sets)
+        .unwrap()
+}
+
 fn logged() -> &'static Logged {
     static RUN: OnceLock<Logged> = OnceLock::new();
     RUN.get_or_init(|| {
-        let case = Case::from_file(case_path("chongqing-pc-22m.toml"))
-            .unwrap()
-            .with_overrides([
-                ("train.cars", 1.into()),
-                ("train.speed_kmh", 80.0.into()),
-                ("modal.n_modes", 40.into()),
-                ("irregularity.paths", parse_value(SIX_FACES)),
-            ])
-            .unwrap();
+        let case = short_chongqing(vec![("irregularity.paths", parse_value(SIX_FACES))]);
         let path = mcap_samples_dir().join("run-chongqing.mcap");
         let opts = RunLogOptions {
             // Every recorded sample (the recording is 1600 Hz).
@@ -371,14 +378,7 @@ fn shipped_foxglove_layout_names_only_what_the_log_has() {
 #[test]
 fn a_summary_log_without_warnings_has_no_chunk_without_messages() {
     use monorail_vbi_core::internals::app::run_log::LogLevel;
-    let case = Case::from_file(case_path("chongqing-pc-22m.toml"))
-        .unwrap()
-        .with_overrides([
-            ("train.cars", 1.into()),
-            ("train.speed_kmh", 80.0.into()),
-            ("modal.n_modes", 40.into()),
-        ])
-        .unwrap();
+    let case = short_chongqing(Vec::new());
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("run.mcap");
     let opts = RunLogOptions {

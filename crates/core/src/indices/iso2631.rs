@@ -110,7 +110,7 @@ impl Weighting {
         if let Some((f5, q5, f6, q6)) = p.step {
             let (w5, w6) = (ang(f5), ang(f6));
             num = num * poly(1.0, 1.0 / (q5 * w5), 1.0 / (w5 * w5)) * (w5 / w6).powi(2);
-            den = den * poly(1.0, 1.0 / (q6 * w6), 1.0 / (w6 * w6));
+            den *= poly(1.0, 1.0 / (q6 * w6), 1.0 / (w6 * w6));
         }
         num / den
     }

@@ -592,7 +592,7 @@ mod tests {
         // values are bit-identical to a freshly planned transform.
         let x: Vec<f64> = (0..120).map(|i| (0.7 * i as f64).cos()).collect();
         let fresh = |n: usize| {
-            let m = if n % 2 == 0 { n / 2 } else { n };
+            let m = if n.is_multiple_of(2) { n / 2 } else { n };
             let mut b: Vec<Complex<f64>> = x[..m].iter().map(|&v| Complex::new(v, 0.0)).collect();
             FftPlanner::new().plan_fft_forward(m).process(&mut b);
             b
