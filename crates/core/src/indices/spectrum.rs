@@ -591,18 +591,17 @@ mod tests {
         // More lengths than the cache holds, then the first again: the
         // values are bit-identical to a freshly planned transform.
         let x: Vec<f64> = (0..120).map(|i| (0.7 * i as f64).cos()).collect();
-        let fresh = |n: usize| {
-            let m = if n.is_multiple_of(2) { n / 2 } else { n };
-            let mut b: Vec<Complex<f64>> = x[..m].iter().map(|&v| Complex::new(v, 0.0)).collect();
-            FftPlanner::new().plan_fft_forward(m).process(&mut b);
-            b
+        let input = |m: usize| -> Vec<Complex<f64>> {
+            x[..m].iter().map(|&v| Complex::new(v, 0.0)).collect()
         };
         for n in [120, 100, 90, 81, 64, 120] {
             let plan = real_plan(n);
-            let m = if n % 2 == 0 { n / 2 } else { n };
-            let mut b: Vec<Complex<f64>> = x[..m].iter().map(|&v| Complex::new(v, 0.0)).collect();
+            // The complex plan's length: half of an even n, else n.
+            let m = if n.is_multiple_of(2) { n / 2 } else { n };
+            let (mut b, mut fresh) = (input(m), input(m));
             plan.fft.process(&mut b);
-            assert_eq!(b, fresh(n));
+            FftPlanner::new().plan_fft_forward(m).process(&mut fresh);
+            assert_eq!(b, fresh);
             assert_eq!(plan.twiddles.len(), if n % 2 == 0 { n / 2 + 1 } else { 0 });
         }
     }

@@ -3,13 +3,35 @@
 //! support, bearings per component; and the FE model's errors back in the
 //! file's terms.
 
-use super::spec::BearingSpec;
+use super::spec::{BearingSpec, BridgeSpec};
 use crate::alignment::Alignment;
 use crate::case::{CaseError, CaseSpec, Validator, sections};
 use crate::fe::{
     Bearings, Bracing, BridgeInput, CrossBeams, DiaphragmKind, Diaphragms, FeError, Piers,
-    Restraint, SupportKind,
+    Restraint, SectionProperties, SupportKind,
 };
+
+/// Height of the running surface above the track-beam axis, m:
+/// `bridge.running_surface_height_m`, else the top of the track-beam
+/// section `sec`.
+pub(super) fn running_surface_height_m(
+    v: &Validator<'_>,
+    b: &BridgeSpec,
+    sec: &SectionProperties,
+) -> Result<f64, CaseError> {
+    b.running_surface_height_m
+        .or(sec.top_above_axis_m)
+        .ok_or_else(|| {
+            v.error(
+                "bridge.running_surface_height_m",
+                "(missing)",
+                format!(
+                    "is required: section \"{}\" has no height_m",
+                    b.track_beam_section
+                ),
+            )
+        })
+}
 
 /// The bridge of `spec` as the FE model takes it. The defaults that need
 /// the track-beam section (half-width, running surface, bearing offset)
@@ -35,16 +57,7 @@ pub fn resolve(spec: &CaseSpec, v: &Validator<'_>) -> Result<BridgeInput, CaseEr
                 format!("is required: section \"{tb}\" has no width_m"),
             )
         })?;
-    let running = b
-        .running_surface_height_m
-        .or(sec.top_above_axis_m)
-        .ok_or_else(|| {
-            v.error(
-                "bridge.running_surface_height_m",
-                "(missing)",
-                format!("is required: section \"{tb}\" has no height_m"),
-            )
-        })?;
+    let running = running_surface_height_m(v, b, &sec)?;
     let offset_below_axis_m = b
         .bearings
         .offset_below_axis_m

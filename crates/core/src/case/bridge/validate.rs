@@ -307,19 +307,7 @@ fn inner_face_extent_m(
     let sec = sections::resolve(spec, v, "bridge.track_beam_section", &b.track_beam_section)?
         .shape
         .properties();
-    let top = b
-        .running_surface_height_m
-        .or(sec.top_above_axis_m)
-        .ok_or_else(|| {
-            v.error(
-                "bridge.running_surface_height_m",
-                "(missing)",
-                format!(
-                    "is required: section \"{}\" has no height_m",
-                    b.track_beam_section
-                ),
-            )
-        })?;
+    let top = super::resolve::running_surface_height_m(v, b, &sec)?;
     let bottom = sec
         .bottom_below_axis_m
         .or(b.bearings.offset_below_axis_m)
