@@ -378,6 +378,7 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.legend_handler import HandlerTuple
 
     # text as text in the SVG (smaller, searchable) and no dates or random ids: the same results
     # give the same files
@@ -392,6 +393,7 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
     pos = {x: i for i, x in enumerate(xs)} if st.categorical else {x: x for x in xs}
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     groups = [] if not st.fidelity_key else list(dict.fromkeys(g for g, _ in st.fidelity_of.values()))
+    legend: Dict[str, object] = {}
     for i, (col, label, unit, scale, _kind) in enumerate(cols):
         ax = axs[i // ncol][i % ncol]
         for j, s in enumerate(st.series()):
@@ -409,16 +411,19 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
             px = [p for p, _ in pts]
             name = f"{st.series_key.split('.')[-1]} = {s}" if st.series_key else "ours"
             nmax = max(v[3] for _, v in pts)
-            ax.plot(px, [v[0] * scale for _, v in pts], style, color=c, ms=4, lw=1.5,
-                    label=f"{name}, median" if nmax > 1 else name)
+            (line,) = ax.plot(px, [v[0] * scale for _, v in pts], style, color=c, ms=4, lw=1.5)
             if nmax > 1:
-                ax.fill_between(px, [v[1] * scale for _, v in pts], [v[2] * scale for _, v in pts],
-                                color=c, alpha=0.2, lw=0, label=f"{name}, 5–95 %")
+                band = ax.fill_between(px, [v[1] * scale for _, v in pts], [v[2] * scale for _, v in pts],
+                                       color=c, alpha=0.2, lw=0)
+                legend.setdefault(f"{name}: median, 5–95 %", (line, band))
+            else:
+                legend.setdefault(name, line)
         lim = [(pos[x], st.limits.get((x, s), {}).get(_kind)) for x in xs for s in st.series()[:1]]
         lim = [(p, v) for p, v in lim if v is not None]
         if lim:
-            ax.plot([p for p, _ in lim], [v * scale for _, v in lim], "--", color="crimson", lw=1.2,
-                    label="limit", drawstyle="steps-mid" if len(lim) > 1 else "default")
+            (line,) = ax.plot([p for p, _ in lim], [v * scale for _, v in lim], "--", color="crimson", lw=1.2,
+                              drawstyle="steps-mid" if len(lim) > 1 else "default")
+            legend.setdefault("code limit", line)
             if len(lim) == 1:
                 ax.axhline(lim[0][1] * scale, ls="--", color="crimson", lw=1.2)
         for p in papers:
@@ -432,8 +437,8 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
             sers = st.series()
             face = colors[sers.index(ser) % len(colors)] if ser in sers and len(sers) > 1 else "black"
             name = "paper (max)" if p.get("kind") == "max" else "paper"
-            ax.plot([pos[x]], [_num(p["value"]) * scale], marker, color=face, mec="black", ms=10,
-                    label=f"{name}, {ser}" if face != "black" else name)
+            (mark,) = ax.plot([pos[x]], [_num(p["value"]) * scale], marker, color=face, mec="black", ms=10)
+            legend.setdefault(f"{name}, {ser}" if face != "black" else name, mark)
         ax.set_title(label, fontsize=10)
         ax.set_ylabel(f"{label.split(',')[0]} ({unit})" if unit != "–" else label.split(",")[0], fontsize=8)
         ax.set_xlabel(st.x_label, fontsize=9)
@@ -443,15 +448,23 @@ def draw(st: Study, papers: List[Dict[str, str]], out: str) -> List[str]:
         ax.grid(True, alpha=0.3)
         ax.margins(y=0.1)
         ax.set_ylim(bottom=0 if col != "impact_coefficient_max" else None)
-        h, lab = ax.get_legend_handles_labels()
-        uniq = dict(zip(lab, h))
-        ax.legend(uniq.values(), uniq.keys(), fontsize=6.5, loc="best", framealpha=0.6)
     for k in range(n, nrow * ncol):
         axs[k // ncol][k % ncol].axis("off")
+    # one legend for the whole figure, below the panels: a legend in every panel covered its curves
+    lcol = min(3, max(1, len(legend)))
+    lrows = -(-len(legend) // lcol)
+    height = fig.get_figheight()
+    bottom = (0.22 * lrows + 0.2) / height
+    if legend:
+        fig.legend(list(legend.values()), list(legend.keys()), loc="lower center", ncol=lcol, fontsize=8,
+                   frameon=False, handler_map={tuple: HandlerTuple(ndivide=1)})
     sub = f" — median and 5–95 % of {st.samples} irregularity samples per point" if st.samples > 1 else ""
     # long titles (a reduced fidelity map's) wrapped to the figure's width
-    fig.suptitle(textwrap.fill(f"{st.name}: {st.title}", 140) + f"\n{sub.strip(' —')}", fontsize=10)
-    fig.tight_layout()
+    title = textwrap.fill(f"{st.name}: {st.title}", 140) + f"\n{sub.strip(' —')}"
+    fig.suptitle(title, fontsize=10)
+    # room for the title's lines above the panels and for the legend below them
+    top = 1 - 0.16 * sum(1 for line in title.split("\n") if line.strip()) / height
+    fig.tight_layout(rect=(0, bottom if legend else 0, 1, top))
     names = []
     for ext in ("png", "svg"):
         f = f"{st.name}.{ext}"

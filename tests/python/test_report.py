@@ -92,6 +92,14 @@ def test_the_page_names_only_images_that_exist_and_are_not_empty(first_report):
     assert "| deck acceleration, vertical |  | rises | rises:" in md
 
 
+def test_one_legend_for_the_figure(first_report):
+    # a legend in each of the ten panels covered their curves: one figure legend names each series,
+    # the code limit and the published point once (the SVG keeps text as text)
+    svg = (first_report / "short-speeds.svg").read_text()
+    for entry in ("ours: median, 5–95 %", "code limit", "paper"):
+        assert svg.count(f">{entry}</text>") == 1, entry
+
+
 def test_limits_come_from_the_cases_mcap(sweep_dir):
     st = report.load_study(str(sweep_dir))
     assert st.x_key == "train.speed_kmh" and st.samples == 2
