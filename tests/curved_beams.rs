@@ -369,3 +369,26 @@ fn in_plane_modes_of_a_ring_match_the_inextensional_closed_form() {
         }
     }
 }
+
+#[test]
+fn seed_000_studies_run_seed_000_s_car() {
+    // Seed 000's three studies (speed, load, curve radius) are one paper's
+    // and use its 18-DOF car; the curved case ships seed 001's 15-DOF car,
+    // so its grid names the car as the straight grids do. A grid that drops
+    // the axis or names another car fails here.
+    for grid in ["seed000-speed", "seed000-load", "seed000-curve-radius"] {
+        let text = std::fs::read_to_string(case_path(&format!("studies/{grid}.toml"))).unwrap();
+        let table: toml::Table = text.parse().unwrap();
+        let car = table
+            .get("axes")
+            .and_then(|a| a.get("train"))
+            .and_then(|t| t.get("vehicle_file"))
+            .and_then(|v| v.as_array())
+            .cloned();
+        assert_eq!(
+            car,
+            Some(vec!["vehicles/seed000_double_axle_18dof.toml".into()]),
+            "{grid}"
+        );
+    }
+}
