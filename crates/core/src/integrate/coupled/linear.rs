@@ -338,9 +338,11 @@ impl StepSolve {
             let psi = contacts.psi.col_as_slice(i);
             let dpsi = contacts.dpsi.col_as_slice(i);
             let b = self.b_on.col_as_slice_mut(self.on_idx.len());
-            for m in 0..nm {
-                b[m] = t.w * psi[m] + e * dpsi[m];
-                rhs[m] += wgz * psi[m];
+            // Zipped (not indexed) so that the loop has no bounds checks and
+            // vectorizes; the same operations per element.
+            for (((bm, rm), &pm), &dm) in b.iter_mut().zip(&mut rhs[..nm]).zip(psi).zip(dpsi) {
+                *bm = t.w * pm + e * dm;
+                *rm += wgz * pm;
             }
             self.on_idx.push(i);
         }
@@ -468,13 +470,12 @@ impl StepSolve {
     /// contacts), over the n_on contacts on the bridge. Returns false if
     /// the capacitance matrix is singular.
     fn solve_woodbury(&mut self, r: &mut [f64], contacts: &Contacts) -> bool {
-        let nm = self.a_b.len();
         let nc = self.on_idx.len();
         for (c, &i) in self.on_idx.iter().enumerate() {
             let psi = contacts.psi.col_as_slice(i);
             let w = self.w1.col_as_slice_mut(c);
-            for m in 0..nm {
-                w[m] = psi[m] * self.inv_a_b[m];
+            for ((wm, &pm), &am) in w.iter_mut().zip(psi).zip(&self.inv_a_b) {
+                *wm = pm * am;
             }
         }
         let mut cap = self.cap.as_mut().submatrix_mut(0, 0, nc, nc);
@@ -504,8 +505,8 @@ impl StepSolve {
         }) {
             return false;
         }
-        for m in 0..nm {
-            r[m] *= self.inv_a_b[m];
+        for (rm, &am) in r.iter_mut().zip(&self.inv_a_b) {
+            *rm *= am;
         }
         {
             let t = &mut self.csol.col_as_slice_mut(0)[..nc];

@@ -378,14 +378,17 @@ impl<'a> CoupledStepper<'a> {
         let v = self.sys.speed_mps[n1];
         self.contacts.update(&self.sys, n1);
 
-        // Predictors: a₁ = c₀Δu + ã, v₁ = c₁Δu + ṽ.
-        for i in 0..nm {
-            self.pred_a[i] = -(c.c2 * self.qd[i] + c.c3 * self.qdd[i]);
-            self.pred_v[i] = -(c.c4 * self.qd[i] + c.c5 * self.qdd[i]);
+        // Predictors: a₁ = c₀Δu + ã, v₁ = c₁Δu + ṽ (zipped: no bounds
+        // checks in the loop).
+        let (pa_m, pa_x) = self.pred_a.split_at_mut(nm);
+        let (pv_m, pv_x) = self.pred_v.split_at_mut(nm);
+        for (((pa, pv), &d), &dd) in pa_m.iter_mut().zip(pv_m).zip(&self.qd).zip(&self.qdd) {
+            *pa = -(c.c2 * d + c.c3 * dd);
+            *pv = -(c.c4 * d + c.c5 * dd);
         }
-        for i in 0..nv {
-            self.pred_a[nm + i] = -(c.c2 * self.xd[i] + c.c3 * self.xdd[i]);
-            self.pred_v[nm + i] = -(c.c4 * self.xd[i] + c.c5 * self.xdd[i]);
+        for (((pa, pv), &d), &dd) in pa_x.iter_mut().zip(pv_x).zip(&self.xd).zip(&self.xdd) {
+            *pa = -(c.c2 * d + c.c3 * dd);
+            *pv = -(c.c4 * d + c.c5 * dd);
         }
         // R = (1+α)(F₁ − K₁u₀ − C₁ṽ) − M ã + α(K₀u₀ + C₀v₀ − F₀).
         let mut rhs = std::mem::take(&mut self.rhs);
@@ -402,17 +405,24 @@ impl<'a> CoupledStepper<'a> {
             });
         }
         // Newmark update.
-        for i in 0..nm {
-            let du = rhs[i];
-            self.q[i] += du;
-            self.qdd[i] = c.c0 * du + self.pred_a[i];
-            self.qd[i] = c.c1 * du + self.pred_v[i];
-        }
-        for i in 0..nv {
-            let du = rhs[nm + i];
-            self.x[i] += du;
-            self.xdd[i] = c.c0 * du + self.pred_a[nm + i];
-            self.xd[i] = c.c1 * du + self.pred_v[nm + i];
+        let parts = [
+            (&mut self.q, &mut self.qd, &mut self.qdd, 0..nm),
+            (&mut self.x, &mut self.xd, &mut self.xdd, nm..nm + nv),
+        ];
+        for (u, ud, udd, r) in parts {
+            let (du, pa, pv) = (&rhs[r.clone()], &self.pred_a[r.clone()], &self.pred_v[r]);
+            for (((((u, ud), udd), &du), &pa), &pv) in u
+                .iter_mut()
+                .zip(ud.iter_mut())
+                .zip(udd.iter_mut())
+                .zip(du)
+                .zip(pa)
+                .zip(pv)
+            {
+                *u += du;
+                *udd = c.c0 * du + pa;
+                *ud = c.c1 * du + pv;
+            }
         }
         if let Some(h) = &self.sys.prescribed_bridge {
             self.q.copy_from_slice(&h.q[n1 * nm..(n1 + 1) * nm]);
