@@ -9,12 +9,13 @@ a malformed published-points file) is a clear error with exit status 2."""
 import html.parser
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
 
 import pytest
-from conftest import SHORT_GRID
+from conftest import ROOT, SHORT_GRID
 
 from monorail_vbi import report
 
@@ -209,3 +210,23 @@ def test_a_one_point_fidelity_map_has_its_error_table_and_names_its_study(cli, t
     page = (out / "index.html").read_text()
     assert "The study short-point at solver.fidelity" in page and "<p class=desc>.</p>" not in page
     assert "largest |error|" in page
+
+
+def test_the_committed_report_and_validation_page_name_only_images_that_exist():
+    # docs/report/ is committed (the seed studies, scripts/reproduce.sh): its page and
+    # docs/validation.md link only figures that are there, and every study figure has both formats
+    docs = ROOT / "docs"
+    refs = Refs()
+    refs.feed((docs / "report" / "index.html").read_text())
+    assert refs.src, "the committed report draws no figure"
+    for name in refs.src + [h for h in refs.href if not h.startswith("#")]:
+        f = docs / "report" / name
+        assert f.is_file() and f.stat().st_size > 1000, name
+    for png in refs.src:
+        assert (docs / "report" / png).with_suffix(".svg").is_file(), png
+    for md in ("validation.md", "report/comparison.md"):
+        links = re.findall(r"!\[[^\]]*\]\((report/[^)]+)\)", (docs / md).read_text())
+        assert links, md
+        for link in links:
+            assert (docs / link).is_file(), f"{md}: {link}"
+
