@@ -96,8 +96,10 @@ for g in "${grids[@]}"; do
     fi
     [ -n "$MAIN" ] && sweep "$grid" "$name"
     # a fidelity map needs a bridge (on a rigid track every fidelity is the car alone) and is not
-    # made of a grid that has a fidelity axis already
+    # made of a grid that has a fidelity axis already, nor of one whose map is a shipped grid
+    # (seed001-speed: seed001-speed-fidelity.toml; the map would overwrite that grid's sweep)
     if [ -n "$FIDELITY" ] && ! grep -q '^solver.fidelity' "$g" \
+        && [ ! -f "$(dirname "$g")/$name-fidelity.toml" ] \
         && ! grep -q '^\[rigid_track\]' "$(dirname "$g")/$(sed -n 's/^base_case *= *"\(.*\)"/\1/p' "$g")"; then
         "$PYTHON" scripts/reduce_grid.py "$g" "$RUNS/grids/$name-fidelity.toml" --fidelity \
             --seeds "$FSEEDS" --points "$FPOINTS"
