@@ -131,26 +131,15 @@ def test_ctrl_c_stops_the_sweep_cleanly(short_case):
     # whole grid could have run (the signal alone, without the waiting
     # thread's check, would only be seen when the sweep returns).
     base = short_case.with_overrides({"solver.dt_s": 0.0005})
-
-    def timed(seeds):
-        t0 = time.perf_counter()
-        rows = mv.sweep({"base_case": base, "axes": {"irregularity.seed": seeds}}, jobs=1, progress=False)
-        return rows, time.perf_counter() - t0
-
-    one, t1 = timed([0])
+    t0 = time.perf_counter()
+    one = mv.sweep({"base_case": base, "axes": {"irregularity.seed": [0]}}, jobs=1, progress=False)
+    per_case = time.perf_counter() - t0
     assert one[0]["status"] == "ok"
-    # A sweep's cases share the bridge (built by the first), so a case after the first costs
-    # less than a sweep of one: time the set-up s and the marginal case m apart, so that the
-    # signal comes while cases still run (with the first case's time as the step, a fast
-    # machine could finish the grid before the signal).
-    _, t3 = timed([0, 1, 2])
-    per_case = max((t3 - t1) / 2, 0.01)
-    setup = max(t1 - per_case, 0.0)
     n = max(20, int(4.0 / per_case))
     grid = {"base_case": base, "axes": {"irregularity.seed": list(range(n))}}
-    after = max(0.3, setup + 2 * per_case)
+    after = max(0.3, 2 * per_case)
     bound = after + 2 * per_case + 0.3
-    assert setup + n * per_case > 2 * bound  # the whole sweep would take far longer
+    assert n * per_case > 2 * bound  # the whole sweep would take far longer
     timer = threading.Timer(after, os.kill, (os.getpid(), signal.SIGINT))
     t0 = time.perf_counter()
     timer.start()
