@@ -378,18 +378,11 @@ impl<'a> CoupledStepper<'a> {
         let v = self.sys.speed_mps[n1];
         self.contacts.update(&self.sys, n1);
 
-        // Predictors: a₁ = c₀Δu + ã, v₁ = c₁Δu + ṽ (zipped: no bounds
-        // checks in the loop).
+        // Predictors: a₁ = c₀Δu + ã, v₁ = c₁Δu + ṽ, modes then cars.
         let (pa_m, pa_x) = self.pred_a.split_at_mut(nm);
         let (pv_m, pv_x) = self.pred_v.split_at_mut(nm);
-        for (((pa, pv), &d), &dd) in pa_m.iter_mut().zip(pv_m).zip(&self.qd).zip(&self.qdd) {
-            *pa = -(c.c2 * d + c.c3 * dd);
-            *pv = -(c.c4 * d + c.c5 * dd);
-        }
-        for (((pa, pv), &d), &dd) in pa_x.iter_mut().zip(pv_x).zip(&self.xd).zip(&self.xdd) {
-            *pa = -(c.c2 * d + c.c3 * dd);
-            *pv = -(c.c4 * d + c.c5 * dd);
-        }
+        predict(&c, pa_m, pv_m, &self.qd, &self.qdd);
+        predict(&c, pa_x, pv_x, &self.xd, &self.xdd);
         // R = (1+α)(F₁ − K₁u₀ − C₁ṽ) − M ã + α(K₀u₀ + C₀v₀ − F₀).
         let mut rhs = std::mem::take(&mut self.rhs);
         let mut fint = std::mem::take(&mut self.fint);
@@ -479,6 +472,16 @@ impl<'a> CoupledStepper<'a> {
             observe(&self.view());
         }
         Ok(())
+    }
+}
+
+/// Newmark predictors ã = −(c₂v + c₃a), ṽ = −(c₄v + c₅a) of one block
+/// (zipped: no bounds checks, so the loop vectorizes).
+#[inline]
+fn predict(c: &NewmarkCoefficients, pa: &mut [f64], pv: &mut [f64], v: &[f64], a: &[f64]) {
+    for (((pa, pv), &d), &dd) in pa.iter_mut().zip(pv).zip(v).zip(a) {
+        *pa = -(c.c2 * d + c.c3 * dd);
+        *pv = -(c.c4 * d + c.c5 * dd);
     }
 }
 
