@@ -37,6 +37,18 @@ class Refs(html.parser.HTMLParser):
             raise AssertionError(f"the page loads a {tag}: {attrs}")
 
 
+def linked_files(report_dir, page):
+    """The page's images and local links, each asserted to be a file of the report that is not
+    empty; returns (images, local links)."""
+    refs = Refs()
+    refs.feed(page)
+    local = [h for h in refs.href if not h.startswith("#")]
+    for name in refs.src + local:
+        f = report_dir / name
+        assert f.is_file() and f.stat().st_size > 1000, name
+    return refs.src, local
+
+
 @pytest.fixture(scope="module")
 def sweep_dir(cli, tmp_path_factory):
     out = tmp_path_factory.mktemp("rep") / "short-speeds"
@@ -74,14 +86,10 @@ def first_report(sweep_dir, papers, tmp_path_factory):
 def test_the_page_names_only_images_that_exist_and_are_not_empty(first_report):
     out = first_report
     page = (out / "index.html").read_text()
-    refs = Refs()
-    refs.feed(page)
-    assert refs.src == ["short-speeds.png"]
-    local = [h for h in refs.href if not h.startswith("#")]
+    src, local = linked_files(out, page)
+    assert src == ["short-speeds.png"]
     assert local == ["short-speeds.svg"]
-    for name in refs.src + local:
-        f = out / name
-        assert f.is_file() and f.stat().st_size > 1000, name
+    for name in src + local:
         assert not name.startswith(("http:", "https:", "//", "/"))
     assert (out / "short-speeds.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "<svg" in (out / "short-speeds.svg").read_text()[:2000]
@@ -216,13 +224,9 @@ def test_the_committed_report_and_validation_page_name_only_images_that_exist():
     # docs/report/ is committed (the seed studies, scripts/reproduce.sh): its page and
     # docs/validation.md link only figures that are there, and every study figure has both formats
     docs = ROOT / "docs"
-    refs = Refs()
-    refs.feed((docs / "report" / "index.html").read_text())
-    assert refs.src, "the committed report draws no figure"
-    for name in refs.src + [h for h in refs.href if not h.startswith("#")]:
-        f = docs / "report" / name
-        assert f.is_file() and f.stat().st_size > 1000, name
-    for png in refs.src:
+    src, _ = linked_files(docs / "report", (docs / "report" / "index.html").read_text())
+    assert src, "the committed report draws no figure"
+    for png in src:
         assert (docs / "report" / png).with_suffix(".svg").is_file(), png
     for md in ("validation.md", "report/comparison.md"):
         links = re.findall(r"!\[[^\]]*\]\((report/[^)]+)\)", (docs / md).read_text())
