@@ -141,12 +141,18 @@ def test_ctrl_c_stops_the_sweep_cleanly(short_case):
     bound = after + 2 * per_case + 0.3
     assert n * per_case > 2 * bound  # the whole sweep would take far longer
     timer = threading.Timer(after, os.kill, (os.getpid(), signal.SIGINT))
-    t0 = time.perf_counter()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        mv.sweep(grid, jobs=1, progress=False)
-    stopped = time.perf_counter() - t0
-    timer.join()
+    # Python keeps SIGINT ignored when it starts with it ignored (a shell's background job, e.g.
+    # `.ci/run &`): Ctrl-C's own handler, for this test only
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        t0 = time.perf_counter()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            mv.sweep(grid, jobs=1, progress=False)
+        stopped = time.perf_counter() - t0
+        timer.join()
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert stopped < bound, (stopped, per_case, n)
     # The module is usable afterwards.
     assert mv.sweep({"base_case": base, "axes": {"irregularity.seed": [0]}}, jobs=1, progress=False) == one
