@@ -19,7 +19,8 @@
 //! warping) on a zero-padded record, which equals the analogue filter
 //! started from rest at the first sample ([`weighted`]).
 
-use super::spectrum::{TAIL_E_FOLDS, apply_frequency_response};
+use super::band_limit::BandLimitHighPass;
+use super::spectrum::{TAIL_E_FOLDS, apply_frequency_response, apply_frequency_response_bins};
 use super::{IndexError, check_fs, check_signal};
 use rustfft::num_complex::Complex;
 use std::f64::consts::{PI, SQRT_2};
@@ -128,18 +129,85 @@ impl Weighting {
     }
 
     /// Zero padding, samples at `fs_hz`, for the impulse response to
-    /// decay by e^{-TAIL_E_FOLDS} (7.9 s at e^{-14}).
+    /// decay by e^{-TAIL_E_FOLDS} (7.9 s at e^{-14}): that of a transform
+    /// of the whole weighting (the converged reference of the tests).
     fn pad(self, fs_hz: f64) -> usize {
         let tail_s = TAIL_E_FOLDS / self.slowest_decay_per_s();
         (tail_s * fs_hz).ceil() as usize
     }
+
+    /// Slowest decay rate, 1/s, of the factors other than the band-limiting
+    /// high-pass: the pole pairs of H_l (ω₂, Q = 1/√2), H_t (ω₄, Q₄) and
+    /// H_s (ω₆, Q₆); a pair of 1 + p/(Qω) + (p/ω)² decays at ω/(2Q) if
+    /// Q ≥ 1/2, else at its slower real root.
+    fn slowest_fast_decay_per_s(self) -> f64 {
+        let p = self.params();
+        let decay = |f: f64, q: f64| {
+            let w = 2.0 * PI * f;
+            let a = 1.0 / (2.0 * q);
+            if a <= 1.0 {
+                w * a
+            } else {
+                w * (a - (a * a - 1.0).sqrt())
+            }
+        };
+        let mut d = decay(p.f2, 1.0 / SQRT_2).min(decay(p.f4, p.q4));
+        if let Some((_, _, f6, q6)) = p.step {
+            d = d.min(decay(f6, q6));
+        }
+        d
+    }
+
+    /// Zero padding, samples at `fs_hz`, of the frequency-domain part of
+    /// [`weighted`] (H/H_d, the high-pass H_d applied in the time domain):
+    /// the fast factors' impulse response decays by e^{-TAIL_E_FOLDS}
+    /// (1.2 s for W_k, 1.4 s for W_d), and so does what H_d's mismatch
+    /// with the analogue high-pass leaves in H/H_d — a pole pair at the
+    /// high-pass's poles (decay ω₁/√2) whose residue is (ω₁Δt)²/3 of the
+    /// record's scale (the bilinear transform's Ω = ω(1 + (ωΔt)²/12 + …)
+    /// with the corner prewarped), negligible at the solver's rates
+    /// (ω₁Δt ≈ 10⁻³ at 2 kHz) and bounded here at any rate.
+    fn split_pad(self, fs_hz: f64) -> usize {
+        let fast_s = TAIL_E_FOLDS / self.slowest_fast_decay_per_s();
+        let w1_dt = 2.0 * PI * self.params().f1 / fs_hz;
+        let mismatch_s = (TAIL_E_FOLDS + (w1_dt * w1_dt / 3.0).ln()) / self.slowest_decay_per_s();
+        (fast_s.max(mismatch_s) * fs_hz).ceil() as usize
+    }
+
+    /// H(f) / H_h(f) at f = 0: the gain of the other factors at rest (the
+    /// upward step's (ω₅/ω₆)², 1 without a step).
+    fn dc_gain_without_high_pass(self) -> f64 {
+        match self.params().step {
+            Some((f5, _, f6, _)) => (f5 / f6).powi(2),
+            None => 1.0,
+        }
+    }
 }
+
+/// Largest weighting gain at the Nyquist frequency for which [`weighted`]
+/// runs the high-pass in the time domain. The two ways differ in the
+/// brick-wall ringing of a transform ahead of the record's start (the
+/// time-domain filter starts from rest), which grows as the square of
+/// that gain: measured 2·10⁻⁴ relative at 100 Hz (gain 0.25), 2.5·10⁻⁷ at
+/// 500 Hz (8·10⁻³); below 10⁻³ (W_k sampled at ≥ 1 kHz, W_d at ≥ 0.6 kHz)
+/// it is under the padding's own 10⁻⁸. Coarser records take the whole
+/// weighting in the frequency domain.
+const SPLIT_MAX_NYQUIST_GAIN: f64 = 1e-3;
 
 /// The frequency-weighted acceleration a_w(t) (m/s²) of `acc_mps2` sampled
 /// at `fs_hz`: the analogue weighting filter started from rest at the first
 /// sample, evaluated exactly at every DFT bin of a record zero-padded long
 /// enough for the impulse response to decay by e^{-14}
 /// (`spectrum::TAIL_E_FOLDS`).
+///
+/// The 0.4 Hz band-limiting high-pass, whose slow decay would set that
+/// padding (7.9 s), is run in the time domain as its bilinear transform
+/// H_d (`band_limit`), causally from rest, and the transform applies
+/// H(f)/H_d(f): their product is H at every bin, and the transform's
+/// padding is that of the fast factors (1.2–1.4 s), a 4× shorter
+/// transform on the sprung-mass benchmark. Equal to the whole weighting
+/// on a long-padded transform within 10⁻⁹ of the record's scale
+/// (`split_high_pass_equals_the_whole_transform`).
 pub fn weighted(
     acc_mps2: &[f64],
     fs_hz: f64,
@@ -147,12 +215,27 @@ pub fn weighted(
 ) -> Result<Vec<f64>, IndexError> {
     check_fs(fs_hz)?;
     check_signal("acceleration", acc_mps2, 2)?;
-    Ok(apply_frequency_response(
-        acc_mps2,
-        fs_hz,
-        weighting.pad(fs_hz),
-        |f| weighting.response(f),
-    ))
+    if weighting.factor(fs_hz / 2.0) > SPLIT_MAX_NYQUIST_GAIN {
+        return Ok(apply_frequency_response(
+            acc_mps2,
+            fs_hz,
+            weighting.pad(fs_hz),
+            |f| weighting.response(f),
+        ));
+    }
+    let f1 = weighting.params().f1;
+    let hp = BandLimitHighPass::new(f1, fs_hz);
+    let dc = Complex::new(weighting.dc_gain_without_high_pass() * hp.dc_ratio(f1), 0.0);
+    let mut aw =
+        apply_frequency_response_bins(acc_mps2, fs_hz, weighting.split_pad(fs_hz), |f, z| {
+            if f == 0.0 {
+                dc
+            } else {
+                weighting.response(f) / hp.response(z)
+            }
+        });
+    hp.filter_in_place(&mut aw);
+    Ok(aw)
 }
 
 /// Integration time of the running r.m.s. for the MTVV, s (ISO 2631-1
@@ -398,6 +481,70 @@ mod tests {
                 ("peak", r.peak_weighted_mps2, reference.peak_weighted_mps2),
             ] {
                 assert!(rel(a, b) < 1e-6, "{w:?} {name}: {a} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn split_high_pass_equals_the_whole_transform() {
+        // `weighted` against the whole weighting on a transform padded for
+        // e^{-36} (the converged reference), at rates from 100 Hz (the
+        // whole transform: W_k's gain at 50 Hz is 0.25) to the sprung
+        // mass's 25.6 kHz (the split), on records that start off zero, end
+        // in full motion and off their mean, with content up to 300 Hz.
+        // Tolerances: the split's samples within 1e-7 of the reference's
+        // peak and its indices within 1e-8 relative (measured: 5.5e-8 and
+        // 6e-9; the summary's equality criterion is 1e-6), and never
+        // further from the reference than the whole weighting padded for
+        // e^{-14} (the summary's former rule, 5e-8..4e-7 here).
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+        for fs in [100.0, 500.0, 1923.0, 25_600.0] {
+            let n = (1.5 * fs) as usize;
+            let x: Vec<f64> = (0..n)
+                .map(|i| {
+                    let t = i as f64 / fs;
+                    let hf = if fs > 700.0 {
+                        0.2 * (2.0 * PI * 300.0 * t).sin()
+                    } else {
+                        0.0
+                    };
+                    0.8 + (2.0 * PI * 1.3 * t).sin() + 0.4 * (2.0 * PI * 7.0 * t + 0.3).cos() + hf
+                })
+                .collect();
+            let max_abs = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            for w in [Weighting::Wk, Weighting::Wd] {
+                let long_pad = (36.0 / w.slowest_decay_per_s() * fs).ceil() as usize;
+                let reference = apply_frequency_response(&x, fs, long_pad, |f| w.response(f));
+                let former = apply_frequency_response(&x, fs, w.pad(fs), |f| w.response(f));
+                let split = weighted(&x, fs, w).unwrap();
+                let peak = reference.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+                let worst = |y: &[f64]| {
+                    y.iter()
+                        .zip(&reference)
+                        .map(|(a, b)| (a - b).abs())
+                        .fold(0.0_f64, f64::max)
+                };
+                let is_split = w.factor(fs / 2.0) <= SPLIT_MAX_NYQUIST_GAIN;
+                assert_eq!(is_split, fs > 1000.0, "{w:?} at {fs} Hz");
+                assert!(worst(&split) <= worst(&former), "{w:?} at {fs} Hz");
+                if is_split {
+                    assert!(
+                        worst(&split) < 1e-7 * peak,
+                        "{w:?} at {fs} Hz: {}",
+                        worst(&split)
+                    );
+                }
+                let r = from_weighted(&split, fs, w, max_abs).unwrap();
+                let c = from_weighted(&reference, fs, w, max_abs).unwrap();
+                let tol = if is_split { 1e-8 } else { 1e-5 };
+                for (name, a, b) in [
+                    ("a_w", r.a_w_mps2, c.a_w_mps2),
+                    ("VDV", r.vdv_m_per_s1_75, c.vdv_m_per_s1_75),
+                    ("MTVV", r.mtvv_mps2.unwrap(), c.mtvv_mps2.unwrap()),
+                    ("peak", r.peak_weighted_mps2, c.peak_weighted_mps2),
+                ] {
+                    assert!(rel(a, b) < tol, "{w:?} at {fs} Hz {name}: {a} vs {b}");
+                }
             }
         }
     }

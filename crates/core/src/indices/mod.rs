@@ -29,6 +29,7 @@
 //! assert!(w.w > 1.0 && iso.a_w_mps2 > 0.0);
 //! ```
 
+mod band_limit;
 pub mod bridge;
 pub mod comfort;
 pub mod curving;

@@ -397,6 +397,20 @@ pub(crate) fn apply_frequency_response(
     pad: usize,
     h: impl Fn(f64) -> Complex<f64>,
 ) -> Vec<f64> {
+    apply_frequency_response_bins(x, fs_hz, pad, |f, _| h(f))
+}
+
+/// [`apply_frequency_response`] with a response `h(f_hz, w)` that is also
+/// given the bin's root of unity w = e^{−2πi f/fs} (1 at bin 0, −1 at the
+/// Nyquist bin), from the plan's table: a discrete-time filter's response
+/// at the bin, e.g. tan(πf/fs) = −Im w / (1 + Re w) of a bilinear
+/// transform, costs no trigonometric call.
+pub(crate) fn apply_frequency_response_bins(
+    x: &[f64],
+    fs_hz: f64,
+    pad: usize,
+    h: impl Fn(f64, Complex<f64>) -> Complex<f64>,
+) -> Vec<f64> {
     let n = x.len();
     if x.iter().all(|&v| v == 0.0) {
         // A linear filter's response to zeros (a lateral record of a car
@@ -413,15 +427,15 @@ pub(crate) fn apply_frequency_response(
         let i = Complex::new(0.0, 1.0);
         // Bins 0 and N/2 (both from Z_0, real): the real parts of h keep
         // the output real. Z'_0 = (Y_0 + Y_M) + i (Y_0 − Y_M).
-        let y_0 = (z[0].re + z[0].im) * h(0.0).re;
-        let y_m = (z[0].re - z[0].im) * h(m as f64 * df).re;
+        let y_0 = (z[0].re + z[0].im) * h(0.0, w[0]).re;
+        let y_m = (z[0].re - z[0].im) * h(m as f64 * df, w[m]).re;
         z[0] = Complex::new(y_0 + y_m, y_0 - y_m);
         // Bins k and M − k together: both Z values are read before either
         // is overwritten (k = M/2 pairs with itself).
         for k in 1..=m / 2 {
             let j = m - k;
             let [x_k, x_j] = unpack(z[k], z[j], w[k], w[j]);
-            let (y_k, y_j) = (x_k * h(k as f64 * df), x_j * h(j as f64 * df));
+            let (y_k, y_j) = (x_k * h(k as f64 * df, w[k]), x_j * h(j as f64 * df, w[j]));
             z[k] = (y_k + y_j.conj()) + i * (y_k - y_j.conj()) * w[k].conj();
             z[j] = (y_j + y_k.conj()) + i * (y_j - y_k.conj()) * w[j].conj();
         }
