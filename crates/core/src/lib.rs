@@ -76,7 +76,7 @@ pub use case::{Case, CaseError, Cause, read_toml_file};
 
 // One case: the bridge and its modes, the prepared run, the run end to end
 // with its MCAP log, and what it returns.
-pub use app::job::{RunOutput, create_parent_dir, run_case, write_summary};
+pub use app::job::{RunOutput, create_parent_dir, run_case, run_case_shared, write_summary};
 pub use app::run_log::{LogLevel, RunLogOptions};
 pub use fe::BridgeModel;
 pub use io::mcap::LogSummary;
@@ -85,7 +85,7 @@ pub use modal::{ModalBasis, ModelSummary, modes_json};
 pub use simulate::modes::bridge as bridge_model;
 pub use simulate::modes::{BridgeModes, bridge_modes};
 pub use simulate::prepare::Prepared;
-pub use simulate::record::PointRole;
+pub use simulate::record::{Histories, PointRole};
 pub use simulate::summary::Summary;
 pub use simulate::vehicles::check_on_rigid_track;
 pub use vehicle::{PassengerLoad, VehicleModel};

@@ -5,8 +5,8 @@
 use super::UsageError;
 use Align::{Left as L, Right as R};
 use monorail_vbi_core::{
-    Align, Case, Column, LogLevel, RunLogOptions, Summary, TextTable, create_parent_dir, failing,
-    parse_set, render_table, render_verdict, run_case, write_summary,
+    Align, Case, Column, Histories, LogLevel, RunLogOptions, Summary, TextTable, create_parent_dir,
+    failing, parse_set, render_table, render_verdict, run_case_shared, write_summary,
 };
 use std::path::PathBuf;
 
@@ -101,7 +101,9 @@ pub fn run(args: Args) -> super::CliResult {
         )),
         _ => None,
     };
-    let out = run_case(&case, log)?;
+    // `run` writes the summary and the log (streamed from each frame): the
+    // histories no index reads are not kept.
+    let out = run_case_shared(&case, log, None, Histories::ForIndices)?;
     if let Some(dir) = &args.out {
         let path = dir.join("summary.json");
         create_parent_dir(&path)?;

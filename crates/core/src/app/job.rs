@@ -9,6 +9,7 @@ use crate::io::OutputError;
 use crate::io::atomic::write_atomic;
 use crate::io::mcap::LogSummary;
 use crate::simulate::prepare::Prepared;
+use crate::simulate::record::Histories;
 use crate::simulate::run::{RunResult, Runner};
 use crate::simulate::shared::SharedWork;
 use crate::simulate::summary::{Summary, summarize};
@@ -29,19 +30,23 @@ pub struct RunOutput {
 /// Runs `case`; with `log`, streams it into an MCAP file (written to a
 /// temporary and renamed when complete; nothing is left on failure).
 pub fn run_case(case: &Case, log: Option<(&Path, RunLogOptions)>) -> Result<RunOutput, Error> {
-    run_case_shared(case, log, None)
+    run_case_shared(case, log, None, Histories::All)
 }
 
 /// [`run_case`], taking the bridge, the profiles and the static reference
 /// from `shared` when an earlier case of the same sweep or search built
-/// them from the same input (bit-identical results; [`SharedWork`]).
+/// them from the same input (bit-identical results; [`SharedWork`]), and
+/// keeping the histories `keep` (the summary and the log are the same
+/// whichever: they read only what [`Histories::ForIndices`] keeps, or
+/// stream from each frame).
 pub fn run_case_shared(
     case: &Case,
     log: Option<(&Path, RunLogOptions)>,
     shared: Option<&SharedWork>,
+    keep: Histories,
 ) -> Result<RunOutput, Error> {
     let prepared = Prepared::with_shared(case, shared)?;
-    let runner = Runner::new(&prepared)?;
+    let runner = Runner::new(&prepared)?.keeping(keep);
     let mut sink = match log {
         Some((path, opts)) => {
             // The log's directory is made only now, when the case has been
@@ -124,7 +129,7 @@ mod tests {
         ];
         for c in &cases {
             let fresh = run_case(c, None).unwrap();
-            let reused = run_case_shared(c, None, Some(&shared)).unwrap();
+            let reused = run_case_shared(c, None, Some(&shared), Histories::All).unwrap();
             assert_eq!(fingerprint(&fresh), fingerprint(&reused));
         }
         let n = shared.counts();
@@ -134,9 +139,41 @@ mod tests {
         assert_eq!(n.statics, (1, 3));
         assert_eq!(n.profiles.1, 1);
         // The seeds do differ (the test would not see a profile mix-up).
-        let a = run_case_shared(&cases[0], None, Some(&shared)).unwrap();
-        let b = run_case_shared(&cases[1], None, Some(&shared)).unwrap();
+        let a = run_case_shared(&cases[0], None, Some(&shared), Histories::All).unwrap();
+        let b = run_case_shared(&cases[1], None, Some(&shared), Histories::All).unwrap();
         assert_ne!(fingerprint(&a), fingerprint(&b));
+    }
+
+    #[test]
+    fn histories_for_the_indices_give_the_same_summary() {
+        // The summary reads none of the histories `ForIndices` leaves out:
+        // the same summary to the bit, the kept histories equal, the others
+        // empty (a run with car DOFs: the sprung mass's axle masses).
+        let c = case(100.0, 3);
+        let all = run_case(&c, None).unwrap();
+        let some = run_case_shared(&c, None, None, Histories::ForIndices).unwrap();
+        assert_eq!(format!("{:?}", all.summary), format!("{:?}", some.summary));
+        for (a, b) in all
+            .result
+            .point_series
+            .iter()
+            .zip(&some.result.point_series)
+        {
+            for ((name, x), (_, y)) in a.named().iter().zip(b.named()) {
+                if name.starts_with("vel_") {
+                    assert!(!x.is_empty() && y.is_empty(), "{name}");
+                } else {
+                    assert_eq!(*x, y, "{name}");
+                }
+            }
+        }
+        for (a, b) in all.result.cars.iter().zip(&some.result.cars) {
+            assert!(!a.dof_disp.is_empty() && !a.dof_disp[0].is_empty());
+            assert!(b.dof_disp.iter().chain(&b.dof_acc).all(|h| h.is_empty()));
+            assert_eq!(a.tyre_force_n, b.tyre_force_n);
+            assert_eq!(a.body_acc_vertical_mps2, b.body_acc_vertical_mps2);
+        }
+        assert_eq!(all.result.time_s, some.result.time_s);
     }
 
     #[test]
@@ -155,7 +192,9 @@ mod tests {
         let reused: Vec<String> = pool.install(|| {
             cases
                 .par_iter()
-                .map(|c| fingerprint(&run_case_shared(c, None, Some(&shared)).unwrap()))
+                .map(|c| {
+                    fingerprint(&run_case_shared(c, None, Some(&shared), Histories::All).unwrap())
+                })
                 .collect()
         });
         assert_eq!(fresh, reused);

@@ -7,6 +7,7 @@ use crate::case::Case;
 use crate::indices::IndexKind;
 use crate::indices::limits::IndexValue;
 use crate::indices::report::failing;
+use crate::simulate::record::Histories;
 use crate::simulate::shared::SharedWork;
 use crate::simulate::summary::{CarSummary, Summary};
 use crate::sweep::{CaseRow, CaseRunner, McapLevel, McapRequest, RowValue};
@@ -259,7 +260,8 @@ impl CaseRunner for SolverRunner {
                 },
             )
         });
-        let out = run_case_shared(case, opts, Some(&self.shared))?;
+        // A sweep row is the summary: no history beyond what it reads.
+        let out = run_case_shared(case, opts, Some(&self.shared), Histories::ForIndices)?;
         let mut row = summary_row(&out.summary);
         row.warnings = out.summary.warnings.clone();
         Ok(row)

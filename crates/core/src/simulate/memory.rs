@@ -9,8 +9,11 @@
 //! tyre), the bridge history of a decoupled run (q, q̇, q̈ per step), the
 //! irregularity profiles, and the MCAP writer's chunk buffers. The model
 //! itself (modes, matrices) is not: it is the same for any number of steps
-//! and bounded by the mesh limits. docs/performance.md compares the
-//! estimate with the peak RSS measured.
+//! and bounded by the mesh limits. Every channel is counted, although a
+//! run that keeps `Histories::ForIndices` (`run`, `sweep`) leaves the
+//! point velocities and car DOF histories out: for those the estimate is
+//! an upper bound. docs/performance.md compares the estimate with the
+//! peak RSS measured.
 
 use crate::vehicle::Train;
 

@@ -182,18 +182,42 @@ pub struct PointSeries {
     pub acc_lateral_mps2: Vec<f64>,
 }
 
+/// Which histories a [`Recorder`] keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Histories {
+    /// Every channel (the Python `run`, which returns them all).
+    #[default]
+    All,
+    /// What the summary's indices read: the points' velocities and the
+    /// cars' DOF histories, which no index reads, stay empty (a log still
+    /// streams them, from each frame). `run`, `sweep` and `envelope`
+    /// keep no more: a small run's recorder was a fifth of its process,
+    /// half of it the first touch of the records' memory.
+    ForIndices,
+}
+
 impl PointSeries {
     /// Empty histories with room for `capacity` samples each (a run's
     /// histories are pushed every recorded step: no regrowth copies).
     pub fn with_capacity(capacity: usize) -> Self {
+        Self::for_histories(capacity, Histories::All)
+    }
+
+    /// [`PointSeries::with_capacity`] for the histories `keep` keeps (the
+    /// others get no room).
+    pub fn for_histories(capacity: usize, keep: Histories) -> Self {
         let v = || Vec::with_capacity(capacity);
+        let vel = || match keep {
+            Histories::All => Vec::with_capacity(capacity),
+            Histories::ForIndices => Vec::new(),
+        };
         PointSeries {
             disp_vertical_m: v(),
             disp_lateral_m: v(),
             torsion_rad: v(),
             rotation_rad: v(),
-            vel_vertical_mps: v(),
-            vel_lateral_mps: v(),
+            vel_vertical_mps: vel(),
+            vel_lateral_mps: vel(),
             acc_vertical_mps2: v(),
             acc_lateral_mps2: v(),
         }
@@ -296,6 +320,7 @@ pub struct Recorder {
     fields: Vec<Vec<PointFields>>,
     cars: Vec<CarProbe>,
     decimate: usize,
+    keep: Histories,
     /// Recorded times, positions, speeds.
     pub time_s: Vec<f64>,
     /// Train reference positions.
@@ -321,6 +346,18 @@ impl Recorder {
         decimate: usize,
         capacity: usize,
     ) -> Self {
+        Self::keeping(track, points, cars, decimate, capacity, Histories::All)
+    }
+
+    /// [`Recorder::new`] keeping the histories `keep`.
+    pub fn keeping(
+        track: &TrackModes,
+        points: &[PointDef],
+        cars: Vec<CarProbe>,
+        decimate: usize,
+        capacity: usize,
+        keep: Histories,
+    ) -> Self {
         let fields = points
             .iter()
             .map(|p| {
@@ -334,13 +371,17 @@ impl Recorder {
                 .map(|_| Vec::with_capacity(capacity))
                 .collect::<Vec<_>>()
         };
+        let dof_series = |n: usize| match keep {
+            Histories::All => series(n),
+            Histories::ForIndices => vec![Vec::new(); n],
+        };
         let car_series = cars
             .iter()
             .map(|c| CarSeries {
                 name: c.name.clone(),
                 dof_names: c.dofs.iter().map(|d| d.0.clone()).collect(),
-                dof_disp: series(c.dofs.len()),
-                dof_acc: series(c.dofs.len()),
+                dof_disp: dof_series(c.dofs.len()),
+                dof_acc: dof_series(c.dofs.len()),
                 body_point_names: c.body_points.iter().map(|b| b.name.clone()).collect(),
                 body_acc_lateral_mps2: series(c.body_points.len()),
                 body_acc_vertical_mps2: series(c.body_points.len()),
@@ -356,11 +397,12 @@ impl Recorder {
         Recorder {
             fields,
             decimate: decimate.max(1),
+            keep,
             time_s: Vec::with_capacity(capacity),
             position_m: Vec::with_capacity(capacity),
             speed_mps: Vec::with_capacity(capacity),
             points: (0..points.len())
-                .map(|_| PointSeries::with_capacity(capacity))
+                .map(|_| PointSeries::for_histories(capacity, keep))
                 .collect(),
             car_series,
             cur_points: vec![[0.0; 10]; points.len()],
@@ -386,6 +428,7 @@ impl Recorder {
         // `sum()` would (so the values are unchanged), but without the
         // latency of ten dependent chains run one after another.
         let zero: f64 = std::iter::empty::<f64>().sum();
+        let all = self.keep == Histories::All;
         for (i, f) in self.fields.iter().enumerate() {
             let mut acc = [zero; 10];
             for (((pf, &q), &qd), &qdd) in f.iter().zip(view.q).zip(view.qd).zip(view.qdd) {
@@ -407,17 +450,21 @@ impl Recorder {
             s.disp_vertical_m.push(c[1]);
             s.torsion_rad.push(c[2]);
             s.rotation_rad.push(c[3]);
-            s.vel_lateral_mps.push(c[4]);
-            s.vel_vertical_mps.push(c[5]);
+            if all {
+                s.vel_lateral_mps.push(c[4]);
+                s.vel_vertical_mps.push(c[5]);
+            }
             s.acc_lateral_mps2.push(c[7]);
             s.acc_vertical_mps2.push(c[8]);
         }
         let row = |r: &[(usize, f64)], x: &[f64]| -> f64 { r.iter().map(|&(i, w)| w * x[i]).sum() };
         for (k, probe) in self.cars.iter().enumerate() {
             let s = &mut self.car_series[k];
-            for (j, (_, idx)) in probe.dofs.iter().enumerate() {
-                s.dof_disp[j].push(view.x[*idx]);
-                s.dof_acc[j].push(view.xdd[*idx]);
+            if all {
+                for (j, (_, idx)) in probe.dofs.iter().enumerate() {
+                    s.dof_disp[j].push(view.x[*idx]);
+                    s.dof_acc[j].push(view.xdd[*idx]);
+                }
             }
             for (j, b) in probe.body_points.iter().enumerate() {
                 let ay = row(&b.lateral, view.xdd);

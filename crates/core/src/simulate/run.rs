@@ -1,7 +1,9 @@
 //! Runs a prepared case at its fidelity and collects the histories.
 
 use super::prepare::Prepared;
-use super::record::{BodyProbe, CarProbe, CarSeries, FrameSink, PointDef, PointSeries, Recorder};
+use super::record::{
+    BodyProbe, CarProbe, CarSeries, FrameSink, Histories, PointDef, PointSeries, Recorder,
+};
 use super::shared::SharedWork;
 use super::statics::{StaticReference, static_reference};
 use super::vehicles::{self, TyreRef};
@@ -23,9 +25,11 @@ pub struct RunResult {
     pub speed_mps: Vec<f64>,
     /// Observation points.
     pub points: Vec<PointDef>,
-    /// Their histories.
+    /// Their histories (the velocities empty in a run that kept
+    /// [`Histories::ForIndices`]).
     pub point_series: Vec<PointSeries>,
-    /// Car histories (empty with the moving-force model).
+    /// Car histories (empty with the moving-force model; the DOF histories
+    /// empty in a run that kept [`Histories::ForIndices`]).
     pub cars: Vec<CarSeries>,
     /// The static reference.
     pub statics: StaticReference,
@@ -202,6 +206,7 @@ pub struct Runner<'p> {
     plan: Plan<'p>,
     probes: Vec<CarProbe>,
     warnings: Vec<String>,
+    keep: Histories,
 }
 
 impl<'p> Runner<'p> {
@@ -303,7 +308,14 @@ impl<'p> Runner<'p> {
             plan,
             probes,
             warnings,
+            keep: Histories::All,
         })
+    }
+
+    /// Keeps the histories `keep` (every channel by default).
+    pub fn keeping(mut self, keep: Histories) -> Self {
+        self.keep = keep;
+        self
     }
 
     /// What is recorded of each car.
@@ -327,19 +339,22 @@ impl<'p> Runner<'p> {
         let decimate = p.case.spec().output.decimate as usize;
         let n_rec = p.window.position_m.len() / decimate + 1;
         let mut warnings = self.warnings;
+        let keep = self.keep;
         let (rec, n_steps) = match self.plan {
             Plan::Single(sys) => {
-                let mut rec = Recorder::new(&p.track, &p.points, self.probes, decimate, n_rec);
+                let mut rec =
+                    Recorder::keeping(&p.track, &p.points, self.probes, decimate, n_rec, keep);
                 let n = integrate(*sys, &mut rec, sink, None)?;
                 (rec, n)
             }
             Plan::Decoupled { forces, mut cars } => {
                 let mut bridge_rec =
-                    Recorder::new(&p.track, &p.points, Vec::new(), decimate, n_rec);
+                    Recorder::keeping(&p.track, &p.points, Vec::new(), decimate, n_rec, keep);
                 let mut history = BridgeHistory::default();
                 integrate(*forces, &mut bridge_rec, None, Some(&mut history))?;
                 cars.prescribed_bridge = Some(history);
-                let mut rec = Recorder::new(&p.track, &p.points, self.probes, decimate, n_rec);
+                let mut rec =
+                    Recorder::keeping(&p.track, &p.points, self.probes, decimate, n_rec, keep);
                 let n = integrate(*cars, &mut rec, sink, None)?;
                 rec.points = bridge_rec.points;
                 (rec, n)

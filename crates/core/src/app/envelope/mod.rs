@@ -291,8 +291,13 @@ fn evaluate(
             if let Some(e) = journal.and_then(|j| j.get(&hash)) {
                 return Ok(e.clone());
             }
-            let out = super::job::run_case_shared(&c, None, Some(shared))
-                .map_err(|e| Failure::Run(crate::error::error_chain(&e)))?;
+            let out = super::job::run_case_shared(
+                &c,
+                None,
+                Some(shared),
+                crate::simulate::record::Histories::ForIndices,
+            )
+            .map_err(|e| Failure::Run(crate::error::error_chain(&e)))?;
             let e = Evaluation::from_indices(&out.summary.indices);
             if let Some(j) = journal {
                 j.record(&hash, &e).map_err(Failure::Journal)?;
