@@ -24,6 +24,8 @@ use std::f64::consts::SQRT_2;
 pub(crate) struct BandLimitHighPass {
     /// 2/Δt, 1/s (the bilinear transform s = (2/Δt)(z − 1)/(z + 1)).
     k: f64,
+    /// Analogue corner ω₁ = 2π f₁, rad/s.
+    w1: f64,
     /// Prewarped corner ω₁′, rad/s.
     w: f64,
     /// Trapezoidal step x⁺ = M x + n (u + u⁺) of the state-space form
@@ -53,7 +55,8 @@ impl BandLimitHighPass {
             [mul(inv[1], 0), mul(inv[1], 1)],
         ];
         let n = [inv[0][1] * h / 2.0, inv[1][1] * h / 2.0];
-        BandLimitHighPass { k, w, m, n }
+        let w1 = 2.0 * std::f64::consts::PI * f1_hz;
+        BandLimitHighPass { k, w1, w, m, n }
     }
 
     /// H_d at the bin whose root of unity is `z_inv` = e^{−iθ}, θ = 2πf/fs:
@@ -70,11 +73,10 @@ impl BandLimitHighPass {
         Complex::new(-om2, 0.0) / Complex::new(self.w * self.w - om2, SQRT_2 * self.w * om)
     }
 
-    /// lim_{f→0} H_h(f) / H_d(f) = (ω₁′/ω₁)², with ω₁ = 2π `f1_hz`: the
-    /// frequency-domain factor H/H_d at bin 0, where both vanish.
-    pub(crate) fn dc_ratio(&self, f1_hz: f64) -> f64 {
-        let w1 = 2.0 * std::f64::consts::PI * f1_hz;
-        (self.w / w1).powi(2)
+    /// lim_{f→0} H_h(f) / H_d(f) = (ω₁′/ω₁)²: the frequency-domain factor
+    /// H/H_d at bin 0, where both vanish.
+    pub(crate) fn dc_ratio(&self) -> f64 {
+        (self.w / self.w1).powi(2)
     }
 
     /// Filters `x` in place, from rest before its first sample.

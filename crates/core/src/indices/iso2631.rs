@@ -223,9 +223,8 @@ pub fn weighted(
             |f| weighting.response(f),
         ));
     }
-    let f1 = weighting.params().f1;
-    let hp = BandLimitHighPass::new(f1, fs_hz);
-    let dc = Complex::new(weighting.dc_gain_without_high_pass() * hp.dc_ratio(f1), 0.0);
+    let hp = BandLimitHighPass::new(weighting.params().f1, fs_hz);
+    let dc = Complex::new(weighting.dc_gain_without_high_pass() * hp.dc_ratio(), 0.0);
     let mut aw =
         apply_frequency_response_bins(acc_mps2, fs_hz, weighting.split_pad(fs_hz), |f, z| {
             if f == 0.0 {

@@ -196,6 +196,17 @@ pub enum Histories {
     ForIndices,
 }
 
+impl Histories {
+    /// Room to reserve, samples, for a history that only [`Histories::All`]
+    /// keeps: `capacity`, or none.
+    fn optional_room(self, capacity: usize) -> usize {
+        match self {
+            Histories::All => capacity,
+            Histories::ForIndices => 0,
+        }
+    }
+}
+
 impl PointSeries {
     /// Empty histories with room for `capacity` samples each (a run's
     /// histories are pushed every recorded step: no regrowth copies).
@@ -207,10 +218,7 @@ impl PointSeries {
     /// others get no room).
     pub fn for_histories(capacity: usize, keep: Histories) -> Self {
         let v = || Vec::with_capacity(capacity);
-        let vel = || match keep {
-            Histories::All => Vec::with_capacity(capacity),
-            Histories::ForIndices => Vec::new(),
-        };
+        let vel = || Vec::with_capacity(keep.optional_room(capacity));
         PointSeries {
             disp_vertical_m: v(),
             disp_lateral_m: v(),
@@ -371,9 +379,10 @@ impl Recorder {
                 .map(|_| Vec::with_capacity(capacity))
                 .collect::<Vec<_>>()
         };
-        let dof_series = |n: usize| match keep {
-            Histories::All => series(n),
-            Histories::ForIndices => vec![Vec::new(); n],
+        let dof_series = |n: usize| {
+            (0..n)
+                .map(|_| Vec::with_capacity(keep.optional_room(capacity)))
+                .collect::<Vec<_>>()
         };
         let car_series = cars
             .iter()
